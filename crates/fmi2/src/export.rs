@@ -11,8 +11,8 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
 use crate::ffi::*;
-use crate::instance::{mask, Instance, Kind, Logger, Snapshot, Status};
-use crate::model::{describe_with_vars, Model};
+use crate::instance::{mask, Instance, Kind, Logger, Snapshot, Status, TableSlot};
+use crate::model::Model;
 
 const COMPONENT_MAGIC: u64 = 0x5345_4154_5649_4232; // "SEATVIB2"
 const STATE_MAGIC: u64 = 0x5345_4154_5354_4154; // "SEATSTAT"
@@ -171,8 +171,12 @@ pub fn get_version() -> *const c_char {
 /// `fmi2Instantiate`.
 ///
 /// # Safety
-/// Arguments as the FMI 2.0 standard defines them (any may be NULL).
+/// Arguments as the FMI 2.0 standard defines them (any may be NULL). `table` is the model
+/// type's one table registration (see [`export_fmu!`]).
+// The seven arguments of fmi2Instantiate, plus the model type's table registration.
+#[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate<M: Model>(
+    table: &'static TableSlot<M>,
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
@@ -199,8 +203,8 @@ pub unsafe fn instantiate<M: Model>(
             log.error("fmi2Instantiate: instanceName must be a non-empty string");
             return ptr::null_mut();
         }
-        let (description, refs) = describe_with_vars::<M>();
-        let expected = description.guid.clone();
+        let table = table.table();
+        let expected = table.guid().to_owned();
         // SAFETY: as above.
         match unsafe { c_str(fmu_guid) } {
             None => {
@@ -235,7 +239,7 @@ pub unsafe fn instantiate<M: Model>(
         // The resource location may be NULL or any file URI form; this FMU reads no resources.
         // SAFETY: as above.
         let resources = unsafe { c_str(resource_location) };
-        let instance = Instance::<M>::new(log, &name, description, refs);
+        let instance = Instance::<M>::new(log, &name, table);
         instance.log.event(&format!(
             "instantiated {} (GUID {expected}), resources at {}",
             M::INFO.model_identifier,
@@ -862,6 +866,10 @@ macro_rules! export_fmu {
             $crate::describe::<$model>()
         }
 
+        /// The registration of the variable table the live instances share.
+        static SHARED_TABLE: $crate::instance::TableSlot<$model> =
+            $crate::instance::TableSlot::new();
+
         #[allow(missing_docs)]
         pub mod fmi2_exports {
             use super::*;
@@ -898,7 +906,16 @@ macro_rules! export_fmu {
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
                 unsafe {
-                    x::instantiate::<M>(name, kind, guid, resources, functions, visible, logging_on)
+                    x::instantiate::<M>(
+                        &SHARED_TABLE,
+                        name,
+                        kind,
+                        guid,
+                        resources,
+                        functions,
+                        visible,
+                        logging_on,
+                    )
                 }
             }
             #[no_mangle]

@@ -6,9 +6,10 @@
 //! moves the instance to the `Error` state, and only a panic to `Fatal`.
 
 use std::ffi::CString;
+use std::sync::{Arc, Mutex, PoisonError, Weak};
 
 use crate::ffi::{self, fmi2CallbackLogger, fmi2ComponentEnvironment};
-use crate::model::{Description, Model};
+use crate::model::Model;
 use crate::vars::{Causality, Initial, VarType, Variability, Variable};
 
 /// Result of an FMI call.
@@ -246,24 +247,117 @@ pub struct Snapshot<M: Model> {
     pub(crate) model_stale: bool,
 }
 
-/// One instance of model `M`.
-pub struct Instance<M: Model> {
-    /// The logger (public so the C layer can log pointer errors).
-    pub log: Logger,
-    pub(crate) name: String,
+/// What every instance of one model type shares, built from [`Model::declare`] when the first
+/// instance is created and freed with the last: the variable table, the value references, the
+/// start values and the derived index lists. Immutable, so sharing it keeps instances
+/// independent while each instance's own memory is only its value array and model: a master
+/// with many instances reads one table instead of one copy each.
+pub struct Table<M: Model> {
+    /// Where this table is registered (cleared when it is dropped).
+    slot: &'static TableSlot<M>,
     pub(crate) guid: String,
     pub(crate) guid_hash: u64,
     pub(crate) vars: Vec<Variable>,
     pub(crate) refs: M::Vars,
     pub(crate) start_values: Vec<f64>,
-    pub(crate) values: Vec<f64>,
-    pub(crate) model: Option<M>,
     /// Value references of the Real outputs and calculated parameters: checked finite after
     /// every initialisation and step.
     checked_finite: Vec<usize>,
     /// The Real outputs among them: checked after every step (calculated parameters only
     /// change at initialisation).
     checked_after_step: Vec<usize>,
+}
+
+impl<M: Model> Table<M> {
+    fn new(slot: &'static TableSlot<M>) -> Self {
+        let (description, refs) = crate::model::describe_with_vars::<M>();
+        let start_values: Vec<f64> = description.variables.iter().map(|v| v.start).collect();
+        let real_with = |causalities: &[Causality]| -> Vec<usize> {
+            description
+                .variables
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.var_type == VarType::Real && causalities.contains(&v.causality))
+                .map(|(vr, _)| vr)
+                .collect()
+        };
+        let checked_after_step = real_with(&[Causality::Output]);
+        let checked_finite = real_with(&[Causality::Output, Causality::CalculatedParameter]);
+        Table {
+            slot,
+            guid_hash: crate::vars::fnv1a64(crate::vars::FNV_OFFSET, description.guid.as_bytes()),
+            guid: description.guid,
+            vars: description.variables,
+            refs,
+            start_values,
+            checked_finite,
+            checked_after_step,
+        }
+    }
+
+    /// The GUID of the model (`{...}`).
+    pub fn guid(&self) -> &str {
+        &self.guid
+    }
+}
+
+impl<M: Model> Drop for Table<M> {
+    /// Clears the registration, so that nothing of the table outlives the last instance (an
+    /// FMU library unloaded afterwards leaves no allocation behind).
+    fn drop(&mut self) {
+        let mut slot = self
+            .slot
+            .slot
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner);
+        if slot.strong_count() == 0 {
+            *slot = Weak::new();
+        }
+    }
+}
+
+/// The registration of a model type's [`Table`]: one `static` per FMU (made by
+/// [`crate::export_fmu!`]), holding the table weakly while instances hold it.
+pub struct TableSlot<M: Model> {
+    slot: Mutex<Weak<Table<M>>>,
+}
+
+impl<M: Model> TableSlot<M> {
+    /// An empty slot (a `const`, for a `static`).
+    pub const fn new() -> Self {
+        TableSlot {
+            slot: Mutex::new(Weak::new()),
+        }
+    }
+
+    /// The live table, or a new one if no instance holds it.
+    pub fn table(&'static self) -> Arc<Table<M>> {
+        // A poisoned lock (a panicking declare) still holds a valid Weak.
+        let mut slot = self.slot.lock().unwrap_or_else(PoisonError::into_inner);
+        if let Some(table) = slot.upgrade() {
+            return table;
+        }
+        let table = Arc::new(Table::new(self));
+        *slot = Arc::downgrade(&table);
+        table
+    }
+}
+
+impl<M: Model> Default for TableSlot<M> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// One instance of model `M`.
+pub struct Instance<M: Model> {
+    /// The logger (public so the C layer can log pointer errors).
+    pub log: Logger,
+    pub(crate) name: String,
+    /// The model type's shared, immutable table.
+    pub(crate) table: Arc<Table<M>>,
+    pub(crate) values: Vec<f64>,
+    pub(crate) model: Option<M>,
     /// Outputs must be recomputed before the next get (inputs or tunables changed).
     outputs_stale: bool,
     /// Parameters changed since the model was last built (before the end of initialisation).
@@ -275,42 +369,14 @@ pub struct Instance<M: Model> {
 }
 
 impl<M: Model> Instance<M> {
-    /// A new instance with the start values of its table (`description` and `refs` from
-    /// [`crate::model::describe_with_vars`]).
-    pub fn new(log: Logger, name: &str, description: Description, refs: M::Vars) -> Self {
-        let start_values: Vec<f64> = description.variables.iter().map(|v| v.start).collect();
-        let checked_after_step: Vec<usize> = description
-            .variables
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.var_type == VarType::Real && v.causality == Causality::Output)
-            .map(|(vr, _)| vr)
-            .collect();
-        let checked_finite = description
-            .variables
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| {
-                v.var_type == VarType::Real
-                    && matches!(
-                        v.causality,
-                        Causality::Output | Causality::CalculatedParameter
-                    )
-            })
-            .map(|(vr, _)| vr)
-            .collect();
+    /// A new instance with the start values of the model's shared table.
+    pub fn new(log: Logger, name: &str, table: Arc<Table<M>>) -> Self {
         Instance {
             log,
             name: name.to_owned(),
-            guid_hash: crate::vars::fnv1a64(crate::vars::FNV_OFFSET, description.guid.as_bytes()),
-            guid: description.guid,
-            vars: description.variables,
-            refs,
-            values: start_values.clone(),
-            start_values,
+            values: table.start_values.clone(),
+            table,
             model: None,
-            checked_finite,
-            checked_after_step,
             outputs_stale: true,
             model_stale: true,
             state: State::Instantiated,
@@ -419,7 +485,8 @@ impl<M: Model> Instance<M> {
     #[inline]
     fn outputs_finite(&self) -> bool {
         let values = &self.values;
-        self.checked_after_step
+        self.table
+            .checked_after_step
             .iter()
             .fold(0.0, |acc, &vr| acc + values[vr] * 0.0)
             == 0.0
@@ -429,11 +496,12 @@ impl<M: Model> Instance<M> {
     #[cold]
     #[inline(never)]
     fn non_finite_output(&self) -> Option<(String, f64)> {
-        self.checked_finite
+        self.table
+            .checked_finite
             .iter()
             .map(|&vr| (vr, self.values[vr]))
             .find(|(_, v)| !v.is_finite())
-            .map(|(vr, v)| (self.vars[vr].name.to_string(), v))
+            .map(|(vr, v)| (self.table.vars[vr].name.to_string(), v))
     }
 
     /// Builds the model from the current values if parameters changed.
@@ -441,7 +509,7 @@ impl<M: Model> Instance<M> {
         if self.model.is_some() && !self.model_stale {
             return Ok(());
         }
-        match M::initialize(&self.refs, &mut self.values) {
+        match M::initialize(&self.table.refs, &mut self.values) {
             Ok(model) => {
                 if let Some((name, value)) = self.non_finite_output() {
                     self.model = None;
@@ -486,7 +554,7 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2Reset`: back to the start values, as after `fmi2Instantiate`.
     pub fn reset(&mut self) -> Status {
-        self.values.copy_from_slice(&self.start_values);
+        self.values.copy_from_slice(&self.table.start_values);
         self.model = None;
         self.model_stale = true;
         self.outputs_stale = true;
@@ -501,7 +569,7 @@ impl<M: Model> Instance<M> {
     fn refresh_outputs(&mut self) {
         if self.outputs_stale {
             if let Some(model) = self.model.as_mut() {
-                model.calculate_outputs(&self.refs, &mut self.values);
+                model.calculate_outputs(&self.table.refs, &mut self.values);
             }
             self.outputs_stale = false;
         }
@@ -509,7 +577,7 @@ impl<M: Model> Instance<M> {
 
     #[inline]
     fn check_vr(&self, function: &str, vr: u32, kind: Kind) -> Result<&Variable, Status> {
-        match self.vars.get(vr as usize) {
+        match self.table.vars.get(vr as usize) {
             Some(var) if kind.matches(var.var_type) => Ok(var),
             _ => Err(self.refuse_vr(function, vr, kind)),
         }
@@ -518,10 +586,10 @@ impl<M: Model> Instance<M> {
     #[cold]
     #[inline(never)]
     fn refuse_vr(&self, function: &str, vr: u32, kind: Kind) -> Status {
-        match self.vars.get(vr as usize) {
+        match self.table.vars.get(vr as usize) {
             None => self.log.error(&format!(
                 "{function}: unknown value reference {vr} (this FMU has 0..{})",
-                self.vars.len().saturating_sub(1)
+                self.table.vars.len().saturating_sub(1)
             )),
             Some(var) => self.log.error(&format!(
                 "{function}: value reference {vr} ('{}') is a {}, not a {}",
@@ -541,7 +609,7 @@ impl<M: Model> Instance<M> {
         }
         if self.state == State::InitializationMode {
             let wants_calculated = vrs.iter().any(|&vr| {
-                let v = &self.vars[vr as usize];
+                let v = &self.table.vars[vr as usize];
                 v.initial == Some(Initial::Calculated)
             });
             if wants_calculated {
@@ -658,7 +726,7 @@ impl<M: Model> Instance<M> {
             let index = vr as usize;
             if self.values[index] != value {
                 self.values[index] = value;
-                if self.vars[index].causality == Causality::Parameter
+                if self.table.vars[index].causality == Causality::Parameter
                     && self.state != State::StepComplete
                 {
                     self.model_stale = true;
@@ -702,7 +770,7 @@ impl<M: Model> Instance<M> {
                 .log
                 .error("fmi2DoStep: the model was not built (internal error)");
         };
-        match model.do_step(&self.refs, &mut self.values, step) {
+        match model.do_step(&self.table.refs, &mut self.values, step) {
             Ok(()) => {
                 self.time = end;
                 self.outputs_stale = false;
@@ -733,7 +801,7 @@ impl<M: Model> Instance<M> {
     pub fn snapshot(&mut self) -> Snapshot<M> {
         self.refresh_outputs();
         Snapshot {
-            guid_hash: self.guid_hash,
+            guid_hash: self.table.guid_hash,
             state: self.state,
             time: self.time,
             start_time: self.start_time,
@@ -747,7 +815,7 @@ impl<M: Model> Instance<M> {
     /// Overwrites `into` with the current state without reallocating where possible.
     pub fn snapshot_into(&mut self, into: &mut Snapshot<M>) {
         self.refresh_outputs();
-        into.guid_hash = self.guid_hash;
+        into.guid_hash = self.table.guid_hash;
         into.state = self.state;
         into.time = self.time;
         into.start_time = self.start_time;
@@ -759,7 +827,8 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2SetFMUstate`.
     pub fn restore(&mut self, snapshot: &Snapshot<M>) -> Status {
-        if snapshot.guid_hash != self.guid_hash || snapshot.values.len() != self.values.len() {
+        if snapshot.guid_hash != self.table.guid_hash || snapshot.values.len() != self.values.len()
+        {
             return self
                 .log
                 .error("fmi2SetFMUstate: the FMU state belongs to another FMU; nothing restored");
@@ -783,7 +852,7 @@ impl<M: Model> Instance<M> {
     /// Rebuilds the model of a deserialized state from its saved values.
     pub(crate) fn rebuild_model(&self, values: &[f64], model_bytes: &[u8]) -> Result<M, String> {
         let mut scratch = values.to_vec();
-        let mut model = M::initialize(&self.refs, &mut scratch)?;
+        let mut model = M::initialize(&self.table.refs, &mut scratch)?;
         model.load_state(model_bytes)?;
         Ok(model)
     }

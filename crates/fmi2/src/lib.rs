@@ -9,7 +9,8 @@
 //! checked against the state machine and its arguments (NULL, NaN, unknown value references,
 //! wrong communication point) and refused with a logged reason; the GUID and `fmuType` are
 //! checked at instantiation; FMU state can be copied and serialised in a versioned, checked
-//! byte layout; instances share nothing.
+//! byte layout; instances share only immutable data (one variable table per model type, built
+//! on first use), so any number of them can run on any threads.
 //!
 //! Not here: model math (see `seatvib-model`) and XML rendering (see
 //! `seatvib-model-description`).

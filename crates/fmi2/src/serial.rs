@@ -116,10 +116,10 @@ pub fn deserialize<M: Model>(instance: &Instance<M>, bytes: &[u8]) -> Result<Sna
         return Err("checksum mismatch: the bytes are corrupt or truncated".into());
     }
     let guid_hash = r.u64()?;
-    if guid_hash != instance.guid_hash {
+    if guid_hash != instance.table.guid_hash {
         return Err(format!(
             "the state belongs to another FMU (not GUID {})",
-            instance.guid
+            instance.table.guid
         ));
     }
     let state = State::from_u8(r.u8()?).ok_or("invalid state byte")?;
@@ -128,10 +128,10 @@ pub fn deserialize<M: Model>(instance: &Instance<M>, bytes: &[u8]) -> Result<Sna
     let has_stop = r.u8()?;
     let stop = r.f64()?;
     let n = r.u32()? as usize;
-    if n != instance.vars.len() {
+    if n != instance.table.vars.len() {
         return Err(format!(
             "the state holds {n} variables, this FMU has {}",
-            instance.vars.len()
+            instance.table.vars.len()
         ));
     }
     let mut values = Vec::with_capacity(n);

@@ -140,6 +140,9 @@ unsafe extern "C" fn logger(
     LOG.with(|l| l.borrow_mut().push((status, message)));
 }
 
+/// The toy's table registration, as `export_fmu!` makes one per model type.
+static TOY_TABLE: seatvib_fmi2::instance::TableSlot<Toy> = seatvib_fmi2::instance::TableSlot::new();
+
 fn callbacks() -> fmi2CallbackFunctions {
     // SAFETY: on x86-64 and aarch64 Linux a non-variadic function with these fixed arguments
     // is called correctly through the variadic pointer type (stable Rust cannot define a
@@ -192,7 +195,18 @@ fn instantiate_with(guid: &str, kind: fmi2Type) -> fmi2Component {
     let name = CString::new("toy").unwrap();
     let guid = CString::new(guid).unwrap();
     let cb = callbacks();
-    unsafe { x::instantiate::<Toy>(name.as_ptr(), kind, guid.as_ptr(), ptr::null(), &cb, 0, 0) }
+    unsafe {
+        x::instantiate::<Toy>(
+            &TOY_TABLE,
+            name.as_ptr(),
+            kind,
+            guid.as_ptr(),
+            ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    }
 }
 
 fn new_fmu() -> Fmu {
@@ -241,6 +255,7 @@ fn instantiate_checks_guid_and_type() {
     let cb = callbacks();
     let c = unsafe {
         x::instantiate::<Toy>(
+            &TOY_TABLE,
             ptr::null(),
             FMI2_CO_SIMULATION,
             ptr::null(),
@@ -252,7 +267,16 @@ fn instantiate_checks_guid_and_type() {
     };
     assert!(c.is_null());
     let no_callbacks = unsafe {
-        x::instantiate::<Toy>(ptr::null(), 1, ptr::null(), ptr::null(), ptr::null(), 0, 0)
+        x::instantiate::<Toy>(
+            &TOY_TABLE,
+            ptr::null(),
+            1,
+            ptr::null(),
+            ptr::null(),
+            ptr::null(),
+            0,
+            0,
+        )
     };
     assert!(no_callbacks.is_null());
 }
