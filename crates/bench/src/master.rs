@@ -147,8 +147,18 @@ impl<'a> Single<'a> {
     /// Starts an instance of `fmu` with default parameters, sharing `table` (made by
     /// [`SingleTable::new`] for the same FMU and h).
     pub fn with_table(fmu: &'a Fmu, table: Rc<SingleTable>, h: f64) -> Result<Self, FmuError> {
+        Single::with_params(fmu, table, h, &[])
+    }
+
+    /// As [`Single::with_table`], with these parameters set before initialisation.
+    pub fn with_params(
+        fmu: &'a Fmu,
+        table: Rc<SingleTable>,
+        h: f64,
+        params: &[(&str, f64)],
+    ) -> Result<Self, FmuError> {
         Ok(Single {
-            inst: fmu.start(&format!("{}-single", fmu.model_identifier), &[])?,
+            inst: fmu.start(&format!("{}-single", fmu.model_identifier), params)?,
             out_values: vec![0.0; table.out_vrs.len()],
             table,
             h,

@@ -1,7 +1,8 @@
 //! The plant FMU's step through its exported C functions (`plant_fmu::fmi2_exports`, linked as
 //! an rlib) allocates nothing: fmi2DoStep, and setReal + doStep + getReal, after the first step
-//! at a step size; and a step at a new step size allocates nothing either (the bounded cache is
-//! inline storage). Counted by a global allocator of this test binary.
+//! at a step size; a new step size allocates at most its one shared discretisation, and a step
+//! size seen before nothing (the bounded caches reuse their storage). Counted by a global
+//! allocator of this test binary.
 
 mod common;
 
@@ -68,12 +69,25 @@ fn plant_step_allocates_nothing() {
     assert!(out.iter().all(|v| v.is_finite()));
     assert!(out.iter().any(|&v| v != 0.0));
 
-    // New step sizes (misses, then evictions of the bounded cache) allocate nothing either.
+    // 20 new step sizes: at most one allocation each (the discretisation, shared by every
+    // instance of the same parameters); cycling through them again then allocates nothing
+    // (this instance's cache of 8 misses and evicts, the shared store of 32 hits).
+    let step_sizes: Vec<f64> = (0..20).map(|i| h * (1.0 + 0.01 * i as f64)).collect();
     let before = allocations();
-    for i in 0..40 {
-        plant.step(h * (1.0 + 0.01 * (i % 20) as f64));
+    for &h in &step_sizes {
+        plant.step(h);
     }
-    assert_eq!(allocations() - before, 0, "a step at a new h allocated");
+    assert!(
+        allocations() - before <= step_sizes.len(),
+        "more than one allocation per new step size"
+    );
+    let before = allocations();
+    for _ in 0..2 {
+        for &h in &step_sizes {
+            plant.step(h);
+        }
+    }
+    assert_eq!(allocations() - before, 0, "a step at a seen h allocated");
 }
 
 #[test]

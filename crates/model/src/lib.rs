@@ -28,4 +28,4 @@ pub use params::{
     parameter_index, Origin, ParamError, ParamInfo, Params, MIN_INERTIA, N_PARAMS, PARAMETERS,
 };
 pub use simulator::PlantSimulator;
-pub use zoh::{Zoh, ZohCache};
+pub use zoh::{SharedZohs, Zoh, ZohCache};

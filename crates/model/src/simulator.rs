@@ -1,7 +1,10 @@
 //! The plant simulator that the plant FMU wraps.
 
 use crate::linear::{mat_vec_sum, InputVec, LinearModel, Vec10, Vec5, N_DOF, N_INPUTS, N_STATES};
-use crate::zoh::ZohCache;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, MutexGuard, PoisonError, Weak};
+
+use crate::zoh::{SharedZohs, ZohCache};
 
 /// Rows of the padded acceleration block: the five q'' rows and one zero row, so that each
 /// column is 48 bytes (three 16-byte SSE2 lanes).
@@ -78,34 +81,107 @@ impl AccelerationRows {
     }
 }
 
-/// The plant simulator the FMU wraps: the model, the state x (perturbation from static
-/// equilibrium, x = [q; q']) and a cache of exact discretisations per step size.
-///
-/// Laid out (`repr(C)`) so that what a step reads is contiguous, about 2.7 KiB: the state,
-/// the acceleration rows, the cache's bookkeeping and its first entry; the model (read only
-/// to build these) comes last.
+/// What a simulator derives from its model and never changes: the model, the step path's
+/// acceleration rows and the store of discretisations. Shared (behind an `Arc`) by every
+/// simulator of a bit-identical model in the process, so that N instances with the same
+/// parameters read one copy of the ~2.5 KiB of matrices per step instead of N copies.
+#[derive(Debug)]
+struct Core {
+    /// The q'' rows of (model.a, model.b) and the output parameters, laid out for the step.
+    acc: AccelerationRows,
+    /// The linear model being simulated.
+    model: LinearModel,
+    /// Its discretisations per step size.
+    zohs: Arc<SharedZohs>,
+}
+
+/// The key of a model in the registry: the bits of its parameters and of A and B (a model's
+/// results depend on nothing else).
+fn registry_key(model: &LinearModel) -> Box<[u64]> {
+    let params = model.params.to_array();
+    params
+        .iter()
+        .chain(model.a.iter())
+        .chain(model.b.iter())
+        .map(|x| x.to_bits())
+        .collect()
+}
+
+/// The registry: key to core, held weakly (a core lives while a simulator or an FMU state copy
+/// uses it, and removes its entry when dropped). `None` when empty, so that nothing stays
+/// allocated once the last simulator is gone (an FMU library unloaded then leaks nothing).
+type Registry = Option<HashMap<Box<[u64]>, Weak<Core>>>;
+
+/// The process-wide registry of cores.
+static CORES: Mutex<Registry> = Mutex::new(None);
+
+/// The registry, taken even if a panicking holder poisoned it (entries are inserted and
+/// removed whole, so it is always consistent).
+fn registry() -> MutexGuard<'static, Registry> {
+    CORES.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+impl Core {
+    /// The core of `model`: the registered one for a bit-identical model, or a new one.
+    fn shared(model: LinearModel) -> Arc<Core> {
+        let key = registry_key(&model);
+        let mut cores = registry();
+        let map = cores.get_or_insert_with(HashMap::new);
+        if let Some(core) = map.get(&key).and_then(Weak::upgrade) {
+            return core;
+        }
+        let core = Arc::new(Core {
+            acc: AccelerationRows::new(&model),
+            zohs: Arc::new(SharedZohs::new(&model.a, &model.b)),
+            model,
+        });
+        map.insert(key, Arc::downgrade(&core));
+        core
+    }
+}
+
+impl Drop for Core {
+    /// Removes the entries of cores nobody uses (this one among them) from the registry.
+    fn drop(&mut self) {
+        let mut cores = registry();
+        if let Some(map) = cores.as_mut() {
+            map.retain(|_, core| core.strong_count() > 0);
+            if map.is_empty() {
+                *cores = None;
+            }
+        }
+    }
+}
+
+/// The plant simulator the FMU wraps: the state x (perturbation from static equilibrium,
+/// x = [q; q']), a small cache of discretisations per step size, and the model data shared
+/// with every simulator of a bit-identical model (immutable, so sharing changes no result:
+/// each simulator's state and cache are its own).
 #[derive(Clone, Debug)]
 #[repr(C)]
 pub struct PlantSimulator {
     /// The state x = [x1, z1, theta1, theta2, s3, and their rates], from static equilibrium.
     pub x: Vec10,
-    /// The q'' rows of (model.a, model.b) and the output parameters, laid out for the step.
-    acc: AccelerationRows,
-    /// Discretisations of (model.a, model.b) per step size.
+    /// Discretisations of (model.a, model.b) per step size, in front of the shared store.
     cache: ZohCache,
-    /// The linear model being simulated (private: the cache belongs to it).
-    model: LinearModel,
+    /// The model and what the step reads of it, shared.
+    core: Arc<Core>,
 }
 
 impl PlantSimulator {
     /// A simulator at static equilibrium (x = 0).
     pub fn new(model: LinearModel) -> Self {
+        let core = Core::shared(model);
         PlantSimulator {
-            cache: ZohCache::new(&model.a, &model.b),
-            acc: AccelerationRows::new(&model),
-            model,
+            cache: ZohCache::with_store(Arc::clone(&core.zohs)),
+            core,
             x: Vec10::zeros(),
         }
+    }
+
+    /// True if `self` and `other` share their model data (bit-identical models).
+    pub fn shares_model_with(&self, other: &PlantSimulator) -> bool {
+        Arc::ptr_eq(&self.core, &other.core)
     }
 
     /// Advances the state by `h` seconds with the input `v` = [xs, zs, thetas, xs', zs',
@@ -131,13 +207,13 @@ impl PlantSimulator {
             return None;
         }
         self.x = x;
-        Some(self.acc.accelerations(&x, v))
+        Some(self.core.acc.accelerations(&x, v))
     }
 
     /// The linear model being simulated.
     #[inline]
     pub fn model(&self) -> &LinearModel {
-        &self.model
+        &self.core.model
     }
 
     /// The current state.
@@ -159,21 +235,21 @@ impl PlantSimulator {
     /// Generalised accelerations q'' at the current state for input `v`.
     #[inline]
     pub fn accelerations(&self, v: &InputVec) -> Vec5 {
-        self.acc.accelerations(&self.x, v)
+        self.core.acc.accelerations(&self.x, v)
     }
 
     /// [`LinearModel::head_acceleration`] of the model (bit-identical), from the step path's
     /// compact copy of its parameters.
     #[inline]
     pub fn head_acceleration(&self, qdd: &Vec5) -> (f64, f64) {
-        self.acc.head_acceleration(qdd)
+        self.core.acc.head_acceleration(qdd)
     }
 
     /// [`LinearModel::seat_loads`] of the model at the current state (bit-identical), from
     /// the step path's compact copy of its parameters.
     #[inline]
     pub fn seat_loads(&self, v: &InputVec) -> [f64; 3] {
-        self.acc.seat_loads(&self.x, v)
+        self.core.acc.seat_loads(&self.x, v)
     }
 
     /// Number of step sizes whose discretisation is cached.
@@ -185,7 +261,43 @@ impl PlantSimulator {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Params;
+    use crate::{Params, Zoh};
+
+    #[test]
+    fn identical_models_share_their_data_and_others_do_not() {
+        let model = LinearModel::new(&Params::DEFAULT).expect("valid");
+        let first = PlantSimulator::new(model.clone());
+        let second = PlantSimulator::new(model.clone());
+        assert!(first.shares_model_with(&second));
+        assert!(first.shares_model_with(&first.clone()));
+        let mut heavier = Params::DEFAULT;
+        heavier.m1 *= 1.0 + f64::EPSILON;
+        let other = PlantSimulator::new(LinearModel::new(&heavier).expect("valid"));
+        assert!(!first.shares_model_with(&other));
+        assert_eq!(other.model().params.m1, heavier.m1);
+    }
+
+    #[test]
+    fn sharing_changes_no_result() {
+        // Two simulators of one model with different step-size histories, against the plain
+        // discretisation computed here: every state bit-identical.
+        let model = LinearModel::new(&Params::DEFAULT).expect("valid");
+        let mut first = PlantSimulator::new(model.clone());
+        let mut second = PlantSimulator::new(model.clone());
+        let mut x_first = Vec10::zeros();
+        let mut x_second = Vec10::zeros();
+        for k in 0..200 {
+            let v = InputVec::from_fn(|i, _| ((i * 5 + k) as f64 * 0.31).sin() * 1e-2);
+            let h_first = 1e-3 * (1 + k % 3) as f64;
+            let h_second = 1e-3 * (1 + k % 11) as f64;
+            first.step(&v, h_first);
+            second.step(&v, h_second);
+            x_first = Zoh::new(&model.a, &model.b, h_first).step(&x_first, &v);
+            x_second = Zoh::new(&model.a, &model.b, h_second).step(&x_second, &v);
+            assert_eq!(*first.state(), x_first, "step {k}");
+            assert_eq!(*second.state(), x_second, "step {k}");
+        }
+    }
 
     #[test]
     fn a_non_finite_step_leaves_the_state() {

@@ -1,6 +1,7 @@
 //! Exact zero-order-hold discretisation of the state space and a bounded cache of them.
 
 use std::fmt;
+use std::sync::{Arc, Mutex, PoisonError};
 
 use nalgebra::SMatrix;
 
@@ -88,17 +89,97 @@ impl Zoh {
     }
 }
 
-/// A bounded cache of [`Zoh`] discretisations of one (A, B) pair, keyed by the step size h,
-/// with least-recently-used eviction. All storage is inline: no heap allocation ever.
+/// The discretisations of one (A, B) pair that every [`ZohCache`] over that pair shares: the
+/// last [`SharedZohs::CAPACITY`] step sizes used, each computed once per process.
 ///
-/// A step size within [`ZohCache::SAME_STEP_RELATIVE`] of a stored one reuses it: masters that
-/// count time in integer nanoseconds (libcosim) pass h = t(n+1) - t(n), which differs from
-/// step to step in the last bits; recomputing the matrix exponential for each would cost
-/// ~1000 times a step, while the reused discretisation differs from the exact one by about
-/// |A| |dh| (below 1e-14 relative for the seated-body model).
+/// Entries are keyed by the exact bits of h, so an entry is a pure function of (A, B, h): which
+/// cache asked first never changes a result. Behind a mutex, but only a cache's miss locks it.
+#[derive(Debug)]
+pub struct SharedZohs {
+    /// The A the entries are computed for.
+    a: Mat10,
+    /// The B the entries are computed for.
+    b: Mat10x9,
+    /// (h, last use, discretisation), at most `CAPACITY` (allocated once).
+    entries: Mutex<SharedEntries>,
+}
+
+#[derive(Debug)]
+struct SharedEntries {
+    clock: u64,
+    list: Vec<(u64, u64, Arc<Zoh>)>,
+}
+
+impl SharedZohs {
+    /// Maximum number of step sizes kept per (A, B).
+    pub const CAPACITY: usize = 32;
+
+    /// An empty store for the system x' = a x + b v.
+    pub fn new(a: &Mat10, b: &Mat10x9) -> Self {
+        SharedZohs {
+            a: *a,
+            b: *b,
+            entries: Mutex::new(SharedEntries {
+                clock: 0,
+                list: Vec::with_capacity(Self::CAPACITY),
+            }),
+        }
+    }
+
+    /// The discretisation over exactly `h`: a stored one, or computed and stored (evicting the
+    /// least recently used when full). A non-finite `h` gives a NaN discretisation, not stored.
+    pub fn get(&self, h: f64) -> Arc<Zoh> {
+        if !h.is_finite() {
+            return Arc::new(Zoh::new(&self.a, &self.b, h));
+        }
+        // The list stays consistent whatever a panicking holder did: take it even if poisoned.
+        let mut entries = self.entries.lock().unwrap_or_else(PoisonError::into_inner);
+        entries.clock += 1;
+        let now = entries.clock;
+        let bits = h.to_bits();
+        if let Some(entry) = entries.list.iter_mut().find(|e| e.0 == bits) {
+            entry.1 = now;
+            return Arc::clone(&entry.2);
+        }
+        let zoh = Arc::new(Zoh::new(&self.a, &self.b, h));
+        let entry = (bits, now, Arc::clone(&zoh));
+        if entries.list.len() < Self::CAPACITY {
+            entries.list.push(entry);
+        } else if let Some(oldest) = entries.list.iter_mut().min_by_key(|e| e.1) {
+            *oldest = entry;
+        }
+        zoh
+    }
+
+    /// Number of step sizes stored.
+    pub fn len(&self) -> usize {
+        self.entries
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .list
+            .len()
+    }
+
+    /// True if no step size is stored.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// A small per-simulator cache of [`Zoh`] discretisations of one (A, B) pair, keyed by the step
+/// size h, with least-recently-used eviction, in front of a [`SharedZohs`] store.
 ///
-/// Laid out (`repr(C)`) with what a step reads first: the slot bookkeeping, then the entries
-/// (the first slot directly after it), then A and B (read only on a miss).
+/// A hit costs a comparison and reads the shared entry: no lock, no allocation. A miss asks
+/// the store (a mutex; the matrix exponential only if no cache over the same (A, B) used this
+/// exact h recently). Simulators with bit-identical models share one store, so many instances
+/// read one copy of the matrices instead of one each.
+///
+/// A step size within [`ZohCache::SAME_STEP_RELATIVE`] of one this cache stores reuses it:
+/// masters that count time in integer nanoseconds (libcosim) pass h = t(n+1) - t(n), which
+/// differs from step to step in the last bits; recomputing the matrix exponential for each
+/// would cost ~1000 times a step, while the reused discretisation differs from the exact one
+/// by about |A| |dh| (below 1e-14 relative for the seated-body model). The tolerance applies
+/// to this cache's own entries only, so a simulator's results never depend on other ones.
 #[derive(Clone, Debug)]
 #[repr(C)]
 pub struct ZohCache {
@@ -111,11 +192,9 @@ pub struct ZohCache {
     /// Use counter for the LRU order.
     clock: u64,
     /// The discretisations (an empty slot holds the identity step of h = 0, never returned).
-    entries: [Zoh; ZohCache::CAPACITY],
-    /// The A the entries are computed for.
-    a: Mat10,
-    /// The B the entries are computed for.
-    b: Mat10x9,
+    entries: [Arc<Zoh>; ZohCache::CAPACITY],
+    /// Where misses go.
+    store: Arc<SharedZohs>,
 }
 
 impl ZohCache {
@@ -125,21 +204,25 @@ impl ZohCache {
     /// Relative difference of step sizes treated as the same step (a few ulps of h).
     pub const SAME_STEP_RELATIVE: f64 = 1e-13;
 
-    /// An empty cache for the system x' = a x + b v.
+    /// An empty cache for the system x' = a x + b v, with a store of its own.
     pub fn new(a: &Mat10, b: &Mat10x9) -> Self {
-        let identity = Zoh {
+        Self::with_store(Arc::new(SharedZohs::new(a, b)))
+    }
+
+    /// An empty cache in front of a (possibly shared) store.
+    pub fn with_store(store: Arc<SharedZohs>) -> Self {
+        let identity = Arc::new(Zoh {
             h: 0.0,
             ad: Mat10::identity(),
             bd: Mat10x9::zeros(),
-        };
+        });
         ZohCache {
-            a: *a,
-            b: *b,
             steps: [f64::NAN; ZohCache::CAPACITY],
             last_used: [0; ZohCache::CAPACITY],
-            entries: [identity; ZohCache::CAPACITY],
+            entries: std::array::from_fn(|_| Arc::clone(&identity)),
             last: 0,
             clock: 0,
+            store,
         }
     }
 
@@ -148,8 +231,8 @@ impl ZohCache {
         (stored - h).abs() <= Self::SAME_STEP_RELATIVE * h.abs()
     }
 
-    /// The discretisation over `h`, computed on a miss (evicting the least recently used
-    /// entry when full).
+    /// The discretisation over `h`, fetched from the store on a miss (evicting the least
+    /// recently used entry when full).
     #[inline(always)]
     pub fn get(&mut self, h: f64) -> &Zoh {
         self.clock += 1;
@@ -163,7 +246,7 @@ impl ZohCache {
         &self.entries[slot]
     }
 
-    /// The slot for `h` when it is not the last one used: another hit, or a computed entry.
+    /// The slot for `h` when it is not the last one used: another hit, or a fetched entry.
     #[cold]
     #[inline(never)]
     fn lookup(&mut self, h: f64) -> usize {
@@ -175,7 +258,7 @@ impl ZohCache {
                     .iter()
                     .position(|s| s.is_nan())
                     .unwrap_or_else(|| self.least_recently_used());
-                self.entries[slot] = Zoh::new(&self.a, &self.b, h);
+                self.entries[slot] = self.store.get(h);
                 // A non-finite h gives a NaN discretisation that is never stored as a hit.
                 self.steps[slot] = if h.is_finite() { h } else { f64::NAN };
                 slot
@@ -204,7 +287,7 @@ impl ZohCache {
         self.len() == 0
     }
 
-    /// Drops every stored discretisation.
+    /// Drops every stored discretisation from this cache (the store keeps its own).
     pub fn clear(&mut self) {
         self.steps = [f64::NAN; ZohCache::CAPACITY];
         self.last_used = [0; ZohCache::CAPACITY];
@@ -214,6 +297,11 @@ impl ZohCache {
     /// stored.
     pub fn contains(&self, h: f64) -> bool {
         self.steps.iter().any(|&s| Self::same_step(s, h))
+    }
+
+    /// The store this cache fetches from.
+    pub fn store(&self) -> &Arc<SharedZohs> {
+        &self.store
     }
 }
 

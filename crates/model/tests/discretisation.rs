@@ -2,8 +2,8 @@
 //! composition property, the cache, and the static (rigid-seat) equilibrium.
 
 use seatvib_model::{
-    rigid_seat_map, InputVec, LinearModel, Mat10, Mat10x9, Params, PlantSimulator, Vec10, Zoh,
-    ZohCache,
+    rigid_seat_map, InputVec, LinearModel, Mat10, Mat10x9, Params, PlantSimulator, SharedZohs,
+    Vec10, Zoh, ZohCache,
 };
 
 fn default_model() -> LinearModel {
@@ -123,6 +123,31 @@ fn cache_is_bounded_and_evicts_least_recently_used() {
         assert_eq!(zoh.h, h);
         assert!(cache.len() <= ZohCache::CAPACITY);
     }
+}
+
+#[test]
+fn caches_over_one_store_share_entries_and_the_store_is_bounded() {
+    let model = default_model();
+    let store = std::sync::Arc::new(SharedZohs::new(&model.a, &model.b));
+    let mut first = ZohCache::with_store(store.clone());
+    let mut second = ZohCache::with_store(store.clone());
+    let a: *const Zoh = first.get(2e-3);
+    let b: *const Zoh = second.get(2e-3);
+    assert!(std::ptr::eq(a, b), "one computation for both caches");
+    assert_eq!(store.len(), 1);
+    // The per-cache tolerance does not leak: a step a few ulps away is a new exact entry in
+    // the store for a cache that never saw 2e-3.
+    let near = f64::from_bits(2e-3f64.to_bits() + 3);
+    let mut third = ZohCache::with_store(store.clone());
+    assert_eq!(third.get(near).h, near);
+    assert_eq!(*third.get(near), Zoh::new(&model.a, &model.b, near));
+    assert_eq!(store.len(), 2);
+    for i in 0..3 * SharedZohs::CAPACITY {
+        let h = 1e-4 * (1 + i) as f64;
+        assert_eq!(*first.get(h), Zoh::new(&model.a, &model.b, h));
+        assert!(store.len() <= SharedZohs::CAPACITY);
+    }
+    assert_eq!(store.len(), SharedZohs::CAPACITY);
 }
 
 #[test]

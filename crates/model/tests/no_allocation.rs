@@ -35,14 +35,29 @@ fn allocations() -> usize {
 }
 
 #[test]
-fn stepping_allocates_nothing_even_on_a_cache_miss() {
+fn stepping_allocates_nothing_once_a_step_size_was_seen() {
     let model = LinearModel::new(&Params::DEFAULT).expect("valid");
     let mut simulator = Box::new(PlantSimulator::new(model));
     let v = InputVec::from_column_slice(&[1e-3, 2e-3, 0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0]);
+    let step_sizes: Vec<f64> = (1..=20).map(|i| 1e-3 * i as f64).collect();
+    // The first step at each of 20 step sizes: one allocation each (the shared discretisation).
     let before = allocations();
-    for i in 0..40 {
-        // 20 distinct step sizes: misses, evictions and hits.
-        simulator.step(&v, 1e-3 * (1 + i % 20) as f64);
+    for &h in &step_sizes {
+        simulator.step(&v, h);
+    }
+    assert!(
+        allocations() - before <= step_sizes.len(),
+        "more than one allocation per new step size"
+    );
+    // Again: the simulator's own cache (8) misses and evicts, the shared store (32) hits.
+    let before = allocations();
+    for _ in 0..2 {
+        for &h in &step_sizes {
+            simulator.step(&v, h);
+        }
+    }
+    for _ in 0..100 {
+        simulator.step(&v, 1e-3);
     }
     let _ = simulator.model().accelerations(simulator.state(), &v);
     let _ = simulator.model().seat_loads(simulator.state(), &v);

@@ -193,6 +193,38 @@ fn scale(cfg: &Config, plant: &Fmu) -> Result<(), FmuError> {
             ));
         }
     }
+    // The same 1000 instances, each with its own parameter set (m1 differs by 1e-6 relative
+    // per instance): nothing is shared, each instance-step reads its own ~2.5 KiB of
+    // matrices, so this is bound by the cache hierarchy, not by the FMU's code.
+    let n = 1000;
+    let m1 = seatvib_model::Params::DEFAULT.m1;
+    let mut all = Vec::with_capacity(n);
+    for i in 0..n {
+        let params = [("m1", m1 * (1.0 + 1e-6 * i as f64))];
+        let mut s = Single::with_params(plant, table.clone(), H, &params)?;
+        s.set_step_get(0)?;
+        all.push(s);
+    }
+    let rounds = (per_run / n).max(2);
+    let s = time_runs(cfg.runs, rounds, |_| {
+        for inst in all.iter_mut() {
+            inst.do_step()?;
+        }
+        Ok(())
+    })?
+    .scaled(1.0 / n as f64);
+    emit(Row::new(
+        "scale: 1000 instances, 1000 distinct parameter sets, doStep per instance-step",
+        s,
+        "ns",
+        Target::None,
+    ));
+    emit(Row::new(
+        "scale: 1000 distinct instances / 1 instance (doStep per instance-step)",
+        s.scaled(1.0 / single_median),
+        "x",
+        Target::None,
+    ));
     Ok(())
 }
 
