@@ -258,37 +258,45 @@ fn variable_step(cfg: &Config, plant: &Fmu) -> Result<(), FmuError> {
         "ns",
         Target::None,
     ));
-    // 20 step sizes in turn: more than the cache holds, so every step recomputes; memory must
-    // not grow (bounded cache).
-    let hs: Vec<f64> = (0..20).map(|i| H * (1.0 + 0.01 * i as f64)).collect();
-    for &h in &hs {
-        single.inst.do_step(h)?;
-    }
-    let before = rss_bytes().unwrap_or(0);
-    let cycles = cfg.steps(100).max(5);
-    let s = time_runs(cfg.runs, cycles, |_| {
+    // Step sizes in turn: 20 is more than the instance's cache holds (8) but within the shared
+    // store (32): misses served from the store. 40 exceeds the store too: every step
+    // recomputes the matrix exponential. Memory must not grow (bounded caches).
+    for n_steps in [20usize, 40] {
+        let hs: Vec<f64> = (0..n_steps).map(|i| H * (1.0 + 0.01 * i as f64)).collect();
         for &h in &hs {
             single.inst.do_step(h)?;
         }
-        Ok(())
-    })?
-    .scaled(1.0 / hs.len() as f64 / 1e3);
-    let growth = rss_bytes().unwrap_or(0).saturating_sub(before) as f64 / 1024.0;
-    emit(Row::new(
-        "variable h: 20 step sizes cycled (every step a cache miss)",
-        s,
-        "us",
-        Target::None,
-    ));
-    emit(Row::new(
-        format!(
-            "variable h: RSS growth over {} cycled steps (bounded cache)",
-            (cfg.runs + 1) * cycles * hs.len()
-        ),
-        Summary::of(&[growth]),
-        "KiB",
-        Target::AtMost(64.0),
-    ));
+        let before = rss_bytes().unwrap_or(0);
+        let cycles = cfg.steps(100).max(5);
+        let s = time_runs(cfg.runs, cycles, |_| {
+            for &h in &hs {
+                single.inst.do_step(h)?;
+            }
+            Ok(())
+        })?
+        .scaled(1.0 / hs.len() as f64 / 1e3);
+        let growth = rss_bytes().unwrap_or(0).saturating_sub(before) as f64 / 1024.0;
+        let what = if n_steps <= 32 {
+            "instance cache misses, shared store hits"
+        } else {
+            "every step recomputes"
+        };
+        emit(Row::new(
+            format!("variable h: {n_steps} step sizes cycled ({what})"),
+            s,
+            "us",
+            Target::None,
+        ));
+        emit(Row::new(
+            format!(
+                "variable h: RSS growth over {} steps cycling {n_steps} h (bounded caches)",
+                (cfg.runs + 1) * cycles * hs.len()
+            ),
+            Summary::of(&[growth]),
+            "KiB",
+            Target::AtMost(64.0),
+        ));
+    }
     Ok(())
 }
 
