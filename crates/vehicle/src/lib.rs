@@ -21,6 +21,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod cosine;
 mod discretise;
 pub mod doc;
 mod half_car;

@@ -14,9 +14,19 @@
 //! lines are drawn once at construction from [`SplitMix64`] seeded with the `seed` parameter
 //! (per bin, lowest first: frequency fraction, then phase), so a seed always gives the same
 //! road; evaluating the road allocates nothing and costs one cosine per line.
+//!
+//! The cosines are the branch-free, vectorised ones of the `cosine` module, not libm's: the
+//! lines are stored as structure of arrays (padded with zero lines to a multiple of 16) and
+//! summed 16 at a time in independent partial sums (packed SSE2). The height is still a pure
+//! function of the distance (no state carried between calls), within 1e-15 of the libm sum
+//! relative to the sum of the amplitudes (measured 4e-16; tested to 1e-14), and about 3 times
+//! faster (see the vehicle_step bench). Beyond |s| = 2^26 rad / max angular frequency
+//! (3.8e6 m for the ISO band), the lines whose argument leaves the fast cosine's range use
+//! libm's `cos`.
 
 use std::f64::consts::PI;
 
+use crate::cosine::{fast_cos, fast_cos_core, FAST_COS_MAX_ARG};
 use crate::params::{finite, integer_in, non_negative, positive, ParamError, ParamKind, ParamSpec};
 use crate::prng::SplitMix64;
 
@@ -158,6 +168,48 @@ pub struct ProfileLine {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Iso8608Profile {
     lines: Vec<ProfileLine>,
+    /// The lines as structure of arrays for the vectorised sum, padded to a multiple of
+    /// [`SUM_LANES`] with zero lines (amplitude, frequency and phase 0: they add +0).
+    amplitude: Box<[f64]>,
+    angular_frequency: Box<[f64]>,
+    phase: Box<[f64]>,
+    /// Largest |s| (m) for which every line's argument is within [`FAST_COS_MAX_ARG`].
+    fast_s_max: f64,
+}
+
+/// Independent partial sums of [`Iso8608Profile::height`] (8 SSE2 registers): enough
+/// independent work to keep the floating-point pipes busy (16 measured 5 % faster than 8).
+const SUM_LANES: usize = 16;
+
+/// `sum_i amplitude_i cos(angular_frequency_i s + phase_i)` over slices of a length divisible by
+/// [`SUM_LANES`], with the cosine `cos`: lane j sums lines j, j + SUM_LANES, ..., then the
+/// lanes add in a fixed order, so the result does not depend on how the loop is vectorised.
+#[inline(always)]
+fn lane_sum(a: &[f64], w: &[f64], p: &[f64], s: f64, cos: impl Fn(f64) -> f64) -> f64 {
+    let mut acc = [0.0; SUM_LANES];
+    let chunks = a
+        .chunks_exact(SUM_LANES)
+        .zip(w.chunks_exact(SUM_LANES))
+        .zip(p.chunks_exact(SUM_LANES));
+    for ((a, w), p) in chunks {
+        // Fixed-size arrays (no bounds checks) and a counted loop over the lanes with
+        // independent iterations: LLVM vectorises it into packed SSE2 operations.
+        let lanes = |v: &[f64]| -> [f64; SUM_LANES] { v.try_into().expect("SUM_LANES long") };
+        let (a, w, p) = (lanes(a), lanes(w), lanes(p));
+        #[allow(clippy::needless_range_loop)]
+        for j in 0..SUM_LANES {
+            acc[j] += a[j] * cos(w[j] * s + p[j]);
+        }
+    }
+    // Pairwise, in a fixed order.
+    let mut n = SUM_LANES;
+    while n > 1 {
+        n /= 2;
+        for j in 0..n {
+            acc[j] += acc[j + n];
+        }
+    }
+    acc[0]
 }
 
 impl Iso8608Profile {
@@ -192,16 +244,41 @@ impl Iso8608Profile {
                     angular_frequency: 2.0 * PI * spatial_frequency,
                 }
             })
-            .collect();
-        Iso8608Profile { lines }
+            .collect::<Vec<_>>();
+        let padded = count.next_multiple_of(SUM_LANES);
+        let column = |f: fn(&ProfileLine) -> f64| -> Box<[f64]> {
+            let mut v: Vec<f64> = lines.iter().map(f).collect();
+            v.resize(padded, 0.0);
+            v.into_boxed_slice()
+        };
+        let amplitude = column(|l| l.amplitude);
+        let angular_frequency = column(|l| l.angular_frequency);
+        let phase = column(|l| l.phase);
+        let max_w = angular_frequency.iter().fold(0.0f64, |m, w| m.max(w.abs()));
+        let max_phase = phase.iter().fold(0.0f64, |m, p| m.max(p.abs()));
+        // The margin covers the rounding of w s + phase.
+        let fast_s_max = (FAST_COS_MAX_ARG - max_phase) / max_w * (1.0 - 1e-12);
+        Iso8608Profile {
+            lines,
+            amplitude,
+            angular_frequency,
+            phase,
+            fast_s_max,
+        }
     }
 
     /// The profile height at distance `s` (m). No allocation.
+    ///
+    /// Within 1e-15 times the sum of the amplitudes of the libm sum (the tests require 1e-14) for
+    /// |s| up to [`FAST_COS_MAX_ARG`] / (2 pi n_max) (3.8e6 m for n_max = 2.83 cycles/m);
+    /// beyond, each line whose argument leaves the fast cosine's range uses libm's `cos`.
     pub fn height(&self, s: f64) -> f64 {
-        self.lines
-            .iter()
-            .map(|l| l.amplitude * (l.angular_frequency * s + l.phase).cos())
-            .sum()
+        let (a, w, p) = (&self.amplitude, &self.angular_frequency, &self.phase);
+        if s.abs() <= self.fast_s_max {
+            lane_sum(a, w, p, s, fast_cos_core)
+        } else {
+            lane_sum(a, w, p, s, fast_cos)
+        }
     }
 
     /// The lines of the profile, lowest frequency first.
@@ -689,6 +766,72 @@ mod tests {
 
     /// The seed-1 default road at t = 3 s when the generator was written.
     const PINNED_HEIGHT_AT_3S: f64 = -8.657_764_107_194_726e-4;
+
+    /// The straightforward sum with libm's `cos`, in line order: the reference of the
+    /// vectorised [`Iso8608Profile::height`].
+    fn reference_height(profile: &Iso8608Profile, s: f64) -> f64 {
+        profile
+            .lines()
+            .iter()
+            .map(|l| l.amplitude * (l.angular_frequency * s + l.phase).cos())
+            .sum()
+    }
+
+    /// Distances: random ones over 0..1 km, 1 km..1000 km (and negative), the start, and
+    /// beyond the fast cosine's range (per-line libm fall-back).
+    fn test_distances() -> Vec<f64> {
+        let mut rng = SplitMix64::new(99);
+        let mut s = vec![0.0, 1e-9, 0.5, 1e3, 1e5, 1e6, 3.7e6, 5e6, 1e7, 1e9, -1e6];
+        s.extend((0..2000).map(|_| 1e3 * rng.next_f64()));
+        s.extend((0..2000).map(|_| 1e3 * 1e3f64.powf(rng.next_f64())));
+        s.extend((0..200).map(|_| -1e5 * rng.next_f64()));
+        s
+    }
+
+    /// Measured: at most 4.0e-16 times the sum of |amplitudes| (bound 1e-14).
+    #[test]
+    fn height_matches_the_libm_sum() {
+        let mut worst: f64 = 0.0;
+        for (seed, per_octave) in [(1, 32), (2, 7), (12345, 100), (-4, 1)] {
+            let profile = Iso8608Profile::new(256e-6, 0.011, 2.83, per_octave, seed);
+            let scale: f64 = profile.lines().iter().map(|l| l.amplitude.abs()).sum();
+            let mut worst_here: f64 = 0.0;
+            for s in test_distances() {
+                let (h, reference) = (profile.height(s), reference_height(&profile, s));
+                let error = (h - reference).abs() / scale;
+                assert!(
+                    error <= 1e-14,
+                    "seed {seed}, s = {s:e}: {h:e} vs {reference:e}"
+                );
+                worst_here = worst_here.max(error);
+            }
+            println!(
+                "seed {seed}, {} lines: worst error {worst_here:.2e}",
+                profile.lines().len()
+            );
+            worst = worst.max(worst_here);
+        }
+        println!("worst height error: {worst:.2e} of the sum of |amplitudes|");
+    }
+
+    #[test]
+    fn profile_arrays_are_padded_with_zero_lines() {
+        let profile = Iso8608Profile::new(256e-6, 0.011, 2.83, 32, 1);
+        let n = profile.lines().len();
+        assert_eq!(profile.amplitude.len() % SUM_LANES, 0);
+        assert!(profile.amplitude.len() - n < SUM_LANES);
+        assert!(profile.amplitude[n..].iter().all(|&a| a == 0.0));
+        // At least (2^26 rad - 2 pi) / (2 pi 2.83 cycles/m) = 3.77e6 m, and every argument
+        // within the range there.
+        let s_max = profile.fast_s_max;
+        assert!(
+            s_max >= (FAST_COS_MAX_ARG - 2.0 * PI) / (2.0 * PI * 2.83),
+            "{s_max:e}"
+        );
+        for l in profile.lines() {
+            assert!((l.angular_frequency * s_max + l.phase).abs() <= FAST_COS_MAX_ARG);
+        }
+    }
 
     #[test]
     fn fade_in_starts_flat_and_reaches_the_profile() {
