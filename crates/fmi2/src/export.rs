@@ -11,7 +11,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
 use crate::ffi::*;
-use crate::instance::{mask, Instance, Kind, Logger, Snapshot, Status, TableSlot};
+use crate::instance::{mask, Instance, Kind, Logger, Snapshot, StateList, Status, TableSlot};
 use crate::model::Model;
 
 const COMPONENT_MAGIC: u64 = 0x5345_4154_5649_4232; // "SEATVIB2"
@@ -53,6 +53,8 @@ pub struct Component<M: Model> {
 pub struct StateBox<M: Model> {
     magic: u64,
     snapshot: Snapshot<M>,
+    /// The instance that owns this state (frees it at `fmi2FreeInstance` unless freed before).
+    owner: StateList,
     /// Serialized bytes of `snapshot`, cached between `fmi2SerializedFMUstateSize` and
     /// `fmi2SerializeFMUstate`.
     serialized: Option<Vec<u8>>,
@@ -267,10 +269,44 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
         return;
     }
     component.magic = 0;
+    // The FMU states the master did not free: they are the instance's allocations too.
+    for address in component.instance.states.take_all() {
+        let state = address as *mut StateBox<M>;
+        // SAFETY: recorded when made by Box::into_raw below and removed when freed, so this
+        // is a live state of this FMU.
+        unsafe { (*state).magic = 0 };
+        // SAFETY: as above; not referenced afterwards.
+        let boxed = unsafe { Box::from_raw(state) };
+        let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
+    }
     // SAFETY: allocated by Box::into_raw in `instantiate`; the magic guards a double free of a
     // still-mapped block.
     let boxed = unsafe { Box::from_raw(c as *mut Component<M>) };
     let _ = catch_unwind(AssertUnwindSafe(move || drop(boxed)));
+}
+
+/// Boxes a new FMU state owned by `inst` and records it there.
+fn new_state<M: Model>(inst: &Instance<M>, snapshot: Snapshot<M>) -> fmi2FMUstate {
+    let boxed = Box::new(StateBox {
+        magic: <M as Magic>::STATE,
+        snapshot,
+        owner: inst.states.clone(),
+        serialized: None,
+    });
+    let raw = Box::into_raw(boxed);
+    inst.states.add(raw as usize);
+    raw as fmi2FMUstate
+}
+
+/// Makes `inst` the owner of a state it reuses (it may come from another instance of this
+/// FMU): the state then lives as long as `inst` unless freed before.
+fn take_over<M: Model>(inst: &Instance<M>, state: &mut StateBox<M>) {
+    if !state.owner.same_owner(&inst.states) {
+        let address = state as *mut StateBox<M> as usize;
+        state.owner.remove(address);
+        inst.states.add(address);
+        state.owner = inst.states.clone();
+    }
 }
 
 /// `fmi2SetDebugLogging`.
@@ -610,13 +646,10 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
             if let Some(existing) = state_box::<M>(*state) {
                 inst.snapshot_into(&mut existing.snapshot);
                 existing.serialized = None;
+                take_over(inst, existing);
             } else {
-                let boxed = Box::new(StateBox {
-                    magic: <M as Magic>::STATE,
-                    snapshot: inst.snapshot(),
-                    serialized: None,
-                });
-                *state = Box::into_raw(boxed) as fmi2FMUstate;
+                let snapshot = inst.snapshot();
+                *state = new_state(inst, snapshot);
             }
             Status::Ok
         })
@@ -653,6 +686,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
             match state_box::<M>(*state) {
                 Some(b) => {
                     b.magic = 0;
+                    b.owner.remove(*state as usize);
                     drop(Box::from_raw(*state as *mut StateBox<M>));
                     *state = ptr::null_mut();
                     Status::Ok
@@ -758,13 +792,9 @@ pub unsafe fn de_serialize_fmu_state<M: Model>(
                     if let Some(existing) = state_box::<M>(*state) {
                         existing.snapshot = snapshot;
                         existing.serialized = None;
+                        take_over(inst, existing);
                     } else {
-                        let boxed = Box::new(StateBox {
-                            magic: <M as Magic>::STATE,
-                            snapshot,
-                            serialized: None,
-                        });
-                        *state = Box::into_raw(boxed) as fmi2FMUstate;
+                        *state = new_state(inst, snapshot);
                     }
                     Status::Ok
                 }

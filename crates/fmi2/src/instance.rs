@@ -349,6 +349,48 @@ impl<M: Model> Default for TableSlot<M> {
     }
 }
 
+/// The FMU states an instance owns, by address (see [`Instance`]); shared between the
+/// instance and each of its states.
+#[derive(Clone, Debug, Default)]
+pub struct StateList(Arc<Mutex<Vec<usize>>>);
+
+impl StateList {
+    fn list(&self) -> std::sync::MutexGuard<'_, Vec<usize>> {
+        // Pushes and removals are whole, so a poisoned list is still consistent.
+        self.0.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+
+    /// Records a state of this owner.
+    pub fn add(&self, address: usize) {
+        self.list().push(address);
+    }
+
+    /// Forgets a state (freed, or taken over by another instance).
+    pub fn remove(&self, address: usize) {
+        self.list().retain(|&a| a != address);
+    }
+
+    /// Takes every address (the owner is being freed).
+    pub fn take_all(&self) -> Vec<usize> {
+        std::mem::take(&mut *self.list())
+    }
+
+    /// True if both are the same owner's list.
+    pub fn same_owner(&self, other: &StateList) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+
+    /// Number of states recorded.
+    pub fn len(&self) -> usize {
+        self.list().len()
+    }
+
+    /// True if no state is recorded.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
 /// One instance of model `M`.
 pub struct Instance<M: Model> {
     /// The logger (public so the C layer can log pointer errors).
@@ -366,6 +408,10 @@ pub struct Instance<M: Model> {
     pub(crate) time: f64,
     pub(crate) start_time: f64,
     pub(crate) stop_time: Option<f64>,
+    /// Addresses of the FMU states this instance made (or took over) that the master has not
+    /// freed: `fmi2FreeInstance` frees them (FMI 2.0: it frees all the instance allocated).
+    /// Shared with each state, which removes itself when freed first.
+    pub(crate) states: StateList,
 }
 
 impl<M: Model> Instance<M> {
@@ -383,6 +429,7 @@ impl<M: Model> Instance<M> {
             time: 0.0,
             start_time: 0.0,
             stop_time: None,
+            states: StateList::default(),
         }
     }
 

@@ -1199,6 +1199,13 @@ impl Exec<'_, '_> {
                 // SAFETY: a live component, not used afterwards.
                 watched(|| unsafe { (api.free_instance)(l.c) });
                 self.out.calls += 1;
+                // fmi2FreeInstance frees the FMU states the instance made (FMI 2.0: all it
+                // allocated): they are gone with it.
+                for slot in self.slots.iter_mut() {
+                    if slot.as_ref().is_some_and(|s| s.creator == l.id) {
+                        *slot = None;
+                    }
+                }
                 self.coverage.add(F::FreeInstance, l.model.st, ffi::OK);
                 let records = logger::take();
                 self.note(|| format!("fmi2FreeInstance(inst{}) in {:?}", l.id, l.model.st));
