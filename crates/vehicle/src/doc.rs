@@ -38,7 +38,7 @@ pub fn road_section_html(wheel: &str) -> String {
          the profile's PSD integrated over each ISO octave band is within 4 % of the class \
          (seeds 1, 2 and 12345; the crate tests require 10 %). Cost: one cosine per line and \
          wheel per step (257 lines for the default band; a branch-free vectorised cosine, about \
-         1.5 us per wheel and step on a 2 GHz core). road_rms reports the class's standard deviation \
+         2 us per wheel and step on the 2 GHz test machine). road_rms reports the class's standard deviation \
          over the band. <b>sine</b>: r = sine_amplitude sin(2 pi sine_frequency t) from t = \
          0. <b>bump</b>: a half-cosine bump r = bump_height sin(pi xi / bump_length) for xi in \
          [0, bump_length], xi = speed * t - bump_position. <b>external</b>: r from the input \
