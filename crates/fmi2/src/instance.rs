@@ -379,16 +379,6 @@ impl StateList {
     pub fn same_owner(&self, other: &StateList) -> bool {
         Arc::ptr_eq(&self.0, &other.0)
     }
-
-    /// Number of states recorded.
-    pub fn len(&self) -> usize {
-        self.list().len()
-    }
-
-    /// True if no state is recorded.
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
 }
 
 /// One instance of model `M`.
