@@ -102,6 +102,8 @@ pub struct SharedZohs {
     b: Mat10x9,
     /// (h, last use, discretisation), at most `CAPACITY` (allocated once).
     entries: Mutex<SharedEntries>,
+    /// The identity step (h = 0) that fills the empty slots of every cache over this store.
+    empty: Arc<Zoh>,
 }
 
 #[derive(Debug)]
@@ -122,6 +124,11 @@ impl SharedZohs {
             entries: Mutex::new(SharedEntries {
                 clock: 0,
                 list: Vec::with_capacity(Self::CAPACITY),
+            }),
+            empty: Arc::new(Zoh {
+                h: 0.0,
+                ad: Mat10::identity(),
+                bd: Mat10x9::zeros(),
             }),
         }
     }
@@ -211,15 +218,10 @@ impl ZohCache {
 
     /// An empty cache in front of a (possibly shared) store.
     pub fn with_store(store: Arc<SharedZohs>) -> Self {
-        let identity = Arc::new(Zoh {
-            h: 0.0,
-            ad: Mat10::identity(),
-            bd: Mat10x9::zeros(),
-        });
         ZohCache {
             steps: [f64::NAN; ZohCache::CAPACITY],
             last_used: [0; ZohCache::CAPACITY],
-            entries: std::array::from_fn(|_| Arc::clone(&identity)),
+            entries: std::array::from_fn(|_| Arc::clone(&store.empty)),
             last: 0,
             clock: 0,
             store,

@@ -124,6 +124,23 @@ fn vehicle_loop(cfg: &Config, vehicle: &Fmu, plant: &Fmu, ctrl: &Fmu) -> Result<
     Ok(())
 }
 
+/// Time per instance-step of `call` on every instance in turn (`rounds` rounds per run).
+fn per_instance_step(
+    cfg: &Config,
+    all: &mut [Single],
+    rounds: usize,
+    call: impl Fn(&mut Single, usize) -> Result<(), FmuError>,
+) -> Result<Summary, FmuError> {
+    let n = all.len();
+    Ok(time_runs(cfg.runs, rounds, |k| {
+        for inst in all.iter_mut() {
+            call(inst, k)?;
+        }
+        Ok(())
+    })?
+    .scaled(1.0 / n as f64))
+}
+
 fn scale(cfg: &Config, plant: &Fmu) -> Result<(), FmuError> {
     // Memory first, on a fresh heap: RSS delta of 1000 started and stepped instances.
     let n_mem = 1000;
@@ -156,26 +173,14 @@ fn scale(cfg: &Config, plant: &Fmu) -> Result<(), FmuError> {
             all.push(s);
         }
         let rounds = (per_run / n).max(2);
-        let s = time_runs(cfg.runs, rounds, |_| {
-            for inst in all.iter_mut() {
-                inst.do_step()?;
-            }
-            Ok(())
-        })?
-        .scaled(1.0 / n as f64);
+        let s = per_instance_step(cfg, &mut all, rounds, |inst, _| inst.do_step())?;
         emit(Row::new(
             format!("scale: {n} plant instances, doStep per instance-step"),
             s,
             "ns",
             Target::None,
         ));
-        let sg = time_runs(cfg.runs, rounds, |k| {
-            for inst in all.iter_mut() {
-                inst.set_step_get(k)?;
-            }
-            Ok(())
-        })?
-        .scaled(1.0 / n as f64);
+        let sg = per_instance_step(cfg, &mut all, rounds, |inst, k| inst.set_step_get(k))?;
         emit(Row::new(
             format!("scale: {n} plant instances, set+step+get per instance-step"),
             sg,
@@ -206,13 +211,7 @@ fn scale(cfg: &Config, plant: &Fmu) -> Result<(), FmuError> {
         all.push(s);
     }
     let rounds = (per_run / n).max(2);
-    let s = time_runs(cfg.runs, rounds, |_| {
-        for inst in all.iter_mut() {
-            inst.do_step()?;
-        }
-        Ok(())
-    })?
-    .scaled(1.0 / n as f64);
+    let s = per_instance_step(cfg, &mut all, rounds, |inst, _| inst.do_step())?;
     emit(Row::new(
         "scale: 1000 instances, 1000 distinct parameter sets, doStep per instance-step",
         s,
