@@ -271,7 +271,7 @@ pub struct Table<M: Model> {
 impl<M: Model> Table<M> {
     fn new(slot: &'static TableSlot<M>) -> Self {
         let (description, refs) = crate::model::describe_with_vars::<M>();
-        let start_values: Vec<f64> = description.variables.iter().map(|v| v.start).collect();
+        let start_values = description.start_values();
         let real_with = |causalities: &[Causality]| -> Vec<usize> {
             description
                 .variables

@@ -87,6 +87,19 @@ pub struct Description {
     pub guid: String,
 }
 
+impl Description {
+    /// The value reference of the variable called `name`.
+    pub fn value_reference(&self, name: &str) -> Option<usize> {
+        self.variables.iter().position(|v| v.name == name)
+    }
+
+    /// The start value of every variable, indexed by value reference: the value array of a
+    /// new instance.
+    pub fn start_values(&self) -> Vec<f64> {
+        self.variables.iter().map(|v| v.start).collect()
+    }
+}
+
 /// Builds the description of model `M` and its value references from one `declare`.
 pub fn describe_with_vars<M: Model>() -> (Description, M::Vars) {
     let mut table = TableBuilder::new();

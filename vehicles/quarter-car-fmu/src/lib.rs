@@ -385,24 +385,17 @@ pub fn documentation_html() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use seatvib_fmi2::{describe, Causality, Description};
-    use std::sync::OnceLock;
+    use seatvib_fmi2::{describe_with_vars, Causality};
 
     fn start_values() -> (QuarterCarVars, Vec<f64>) {
-        let mut table = TableBuilder::new();
-        let vars = QuarterCarSeat::declare(&mut table);
-        let values = table.finish().iter().map(|v| v.start).collect();
-        (vars, values)
+        let (description, vars) = describe_with_vars::<QuarterCarSeat>();
+        (vars, description.start_values())
     }
 
-    /// The value reference of a variable (the description is built once).
+    /// The value reference of a variable.
     fn vr(name: &str) -> usize {
-        static DESCRIPTION: OnceLock<Description> = OnceLock::new();
-        DESCRIPTION
-            .get_or_init(describe::<QuarterCarSeat>)
-            .variables
-            .iter()
-            .position(|v| v.name == name)
+        description()
+            .value_reference(name)
             .unwrap_or_else(|| panic!("no variable {name}"))
     }
 
