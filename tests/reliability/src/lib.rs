@@ -26,6 +26,17 @@ pub mod md;
 pub mod oracle;
 pub mod prng;
 
+/// Serialises the tests of one test binary that measure [`rss_bytes`]: RSS is the whole
+/// process's, and the test harness runs a binary's tests on parallel threads, so a test that
+/// measures it and every test beside it hold this guard (otherwise a neighbour's allocations
+/// count as the measuring test's growth).
+pub fn rss_exclusive() -> std::sync::MutexGuard<'static, ()> {
+    static LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    // A test that failed while holding it poisons it; the next test still runs alone.
+    LOCK.lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
 /// Resident set size of this process in bytes, from `/proc/self/statm` (Linux).
 pub fn rss_bytes() -> Option<u64> {
     let text = std::fs::read_to_string("/proc/self/statm").ok()?;

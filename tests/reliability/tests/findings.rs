@@ -1,5 +1,6 @@
 //! Regression tests for the bugs the reliability work found in the FMI layer and the models,
 //! each a minimal reproducer (fuzzer seeds in tests/reliability/README.md's findings list). They were `#[ignore]`d while the bug was open; all are fixed and run by `cargo test`.
+//! Every test holds `rss_exclusive()`: one of them measures the process's RSS.
 
 use std::ptr;
 
@@ -16,6 +17,7 @@ fn fmus() -> Vec<Fmu> {
 /// and stepCanceled, not in the `error` state a failed fmi2DoStep leads to.
 #[test]
 fn terminate_is_refused_after_a_failed_step() {
+    let _alone = seatvib_reliability::rss_exclusive();
     for fmu in fmus() {
         let mut inst = fmu.instantiate("t", 1).unwrap();
         inst.initialize(0.0).unwrap();
@@ -40,6 +42,7 @@ fn terminate_is_refused_after_a_failed_step() {
 /// A step that returns fmi2OK must leave every Real output finite.
 #[test]
 fn ok_step_never_leaves_non_finite_outputs() {
+    let _alone = seatvib_reliability::rss_exclusive();
     for fmu in fmus() {
         let inputs = fmu.md.select(Ty::Real, Causality::Input);
         let outs: Vec<u32> = fmu
@@ -79,6 +82,7 @@ fn ok_step_never_leaves_non_finite_outputs() {
 /// instance reports, exactly as an instance that never saved its state.
 #[test]
 fn restore_in_initialization_mode_keeps_parameter_changes() {
+    let _alone = seatvib_reliability::rss_exclusive();
     for fmu in fmus() {
         let md = &fmu.md;
         let Some(calc) = md
@@ -179,6 +183,7 @@ fn restore_in_initialization_mode_keeps_parameter_changes() {
 /// fmi2DeSerializeFMUstate, about 18 KB per plant state).
 #[test]
 fn deserialize_reusing_a_state_does_not_leak() {
+    let _alone = seatvib_reliability::rss_exclusive();
     for fmu in fmus() {
         let api = &fmu.api;
         let mut inst = fmu.instantiate("r", 4).unwrap();
@@ -203,6 +208,11 @@ fn deserialize_reusing_a_state_does_not_leak() {
         // SAFETY: the last state is live.
         unsafe { (api.free_fmu_state)(inst.c, &mut s) };
         let growth = after.saturating_sub(before);
+        println!(
+            "{}: +{} KiB over 5000 re-using deserializations",
+            fmu.id(),
+            growth / 1024
+        );
         assert!(
             growth < 1 << 20,
             "{}: 5000 fmi2DeSerializeFMUstate re-using *FMUstate grew RSS by {} KiB",
@@ -218,6 +228,7 @@ fn deserialize_reusing_a_state_does_not_leak() {
 /// fmi2DeSerializeFMUstate refuses the FMU's own bytes (it rebuilds the model from the values).
 #[test]
 fn own_state_from_initialization_mode_deserializes() {
+    let _alone = seatvib_reliability::rss_exclusive();
     for fmu in fmus() {
         let md = &fmu.md;
         let Some(calc) = md
@@ -264,6 +275,7 @@ fn own_state_from_initialization_mode_deserializes() {
 /// "positive" check and then every fmi2DoStep fails (the state is not finite).
 #[test]
 fn accepted_parameters_give_a_steppable_model() {
+    let _alone = seatvib_reliability::rss_exclusive();
     for fmu in fmus() {
         let h = fmu.md.default_step.unwrap_or(1e-3);
         for p in fmu.md.vars.iter().filter(|v| {

@@ -2,7 +2,8 @@
 //! (from /proc/self/statm) measured after a warm-up and at the end: growth below 1 MiB.
 //!
 //! Every cycle also takes, serializes, deserializes, restores and frees an FMU state and makes
-//! one refused call (so the error path and its logged message are exercised too).
+//! one refused call (so the error path and its logged message are exercised too). Both tests
+//! measure the process's RSS, so each holds `rss_exclusive()`.
 
 use std::ptr;
 
@@ -45,6 +46,7 @@ fn cycle(fmu: &Fmu, k: usize) {
 
 #[test]
 fn instantiate_free_cycles_keep_memory_flat() {
+    let _alone = seatvib_reliability::rss_exclusive();
     let fmus = Fmu::load_all().unwrap_or_else(|e| panic!("{e}"));
     let mut report = Vec::new();
     for fmu in &fmus {
@@ -112,6 +114,7 @@ fn cycle_with_unfreed_states(fmu: &Fmu, k: usize) {
 
 #[test]
 fn free_instance_frees_the_states_the_master_did_not() {
+    let _alone = seatvib_reliability::rss_exclusive();
     let fmus = Fmu::load_all().unwrap_or_else(|e| panic!("{e}"));
     for fmu in &fmus {
         for k in 0..WARM_UP {
