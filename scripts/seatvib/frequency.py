@@ -4,7 +4,7 @@ This is an independent implementation of the SPEC formulas (no number comes from
 Rust code): `LinearModel.from_params` builds M, C, K, Kb, Cb, S and the state space
 ``x' = A x + Bu u + Bw w`` (x = [q; q'], q = [x1, z1, theta1, theta2, s3], w = [xs, zs, thetas,
 xs', zs', thetas'], u = [Fx, Fz, My]); `LinearModel.from_reference` takes A, Bu, Bw from
-shared/model/reference.json.
+tests/data/reference.json (copied from the project spec; tests/data/README.md).
 
 Frequency responses are per unit seat *displacement* amplitude in one seat direction j (0 xs,
 1 zs, 2 thetas) with the consistent rate: ``w = [e_j; s e_j]``. The closed loop is the
@@ -53,7 +53,8 @@ OUTPUT_CHANNELS = Q_NAMES + ["head_x", "head_z"]
 T_MAP = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 1], [0, 0, 0]], dtype=float)
 
 REPO = Path(__file__).resolve().parents[2]
-DEFAULT_REFERENCE = REPO.parent / "shared" / "model" / "reference.json"
+# The independent reference values the tests compare against (tests/data/README.md).
+DEFAULT_REFERENCE = REPO / "tests" / "data" / "reference.json"
 
 
 def unit(direction) -> int:

@@ -13,7 +13,7 @@ Pieces (none of them taken from the project's Rust code):
       m_f z_f'' = k_f (z_s - z_f) + c_f (z_s' - z_f') + seat_Fz
 
   with seat_z = z_f, seat_vz = z_f' (seat_x = seat_pitch = 0);
-* the seated body: A, Bu, Bw of shared/model/reference.json (x' = A x + Bw w + Bu u) and its
+* the seated body: A, Bu, Bw of tests/data/reference.json (x' = A x + Bw w + Bu u) and its
   seat loads (SPEC.md section 3) ``L = [kx (x1-xs) + cx (x1'-xs') - Fx, kz (z1-zs) + cz (z1'-zs')
   - Fz, ktheta (theta1-thetas) + ctheta (theta1'-thetas') - My]`` with the parameters of
   reference.json;
@@ -66,7 +66,7 @@ class Body:
     def from_reference(cls, path=None) -> "Body":
         path = Path(path) if path is not None else REFERENCE_JSON
         if not path.is_file():
-            raise FileNotFoundError(f"{path} not found (shared/ must sit beside the repository)")
+            raise FileNotFoundError(f"{path} not found (tests/data/README.md says what it is)")
         d = json.loads(path.read_text())
         return cls(np.array(d["A"], float), np.array(d["Bu"], float), np.array(d["Bw"], float),
                    dict(d["parameters"]))

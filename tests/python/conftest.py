@@ -1,7 +1,7 @@
 """Shared fixtures and helpers for the Python tests of the packaged FMUs.
 
 The tests load `build/fmus/*.fmu` (made by scripts/build_fmus.sh) and compare them with
-independent references computed here from `../shared/model/reference.json` (scipy), never with
+independent references computed here from `tests/data/reference.json` (scipy), never with
 numbers produced by the project's own Rust code. The FMUs' variable names come from the
 `seatvib` package (seatvib.interface), its instances and master loops from seatvib.cosim (the
 package is installed into .venv by scripts/setup.sh; otherwise the source tree is used).
@@ -61,8 +61,7 @@ from seatvib.interface import ACCELERATIONS as QDD  # noqa: E402,F401
 from seatvib.interface import PLANT_OUTPUTS as OUTPUTS  # noqa: E402,F401
 
 FMU_DIR = cosim.DEFAULT_FMU_DIR  # build/fmus of this repository
-SHARED = REPO.parent / "shared"
-REFERENCE_JSON = SHARED / "model" / "reference.json"
+REFERENCE_JSON = REPO / "tests" / "data" / "reference.json"  # provenance: tests/data/README.md
 RESULTS_DIR = REPO / "build" / "test-results"
 
 FMI2_ERROR = 3
@@ -261,7 +260,7 @@ class Reference:
 @pytest.fixture(scope="session")
 def reference() -> Reference:
     if not REFERENCE_JSON.is_file():
-        pytest.fail(f"reference data missing: {REFERENCE_JSON} (shared/ must sit beside the repo)")
+        pytest.fail(f"reference data missing: {REFERENCE_JSON} (tests/data/README.md)")
     data = json.loads(REFERENCE_JSON.read_text())
     A = np.array(data["A"], dtype=float)
     Bu = np.array(data["Bu"], dtype=float)

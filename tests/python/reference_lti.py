@@ -1,6 +1,6 @@
 """Independent frequency-domain reference for the controller and the closed loop (numpy/scipy).
 
-Everything here is computed from `../shared/model/reference.json` (A, Bu, Bw, M, K, C and the
+Everything here is computed from `tests/data/reference.json` (A, Bu, Bw, M, K, C and the
 parameters) and from a gain matrix K = [Kp Kv] (3 x 10) that the caller supplies (usually the one
 the controller FMU reports), never from the project's Rust code.
 

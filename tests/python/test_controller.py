@@ -1,7 +1,7 @@
 """The PolePlacementController FMU against CONTROLLER.md and an independent numpy/scipy reference.
 
-References: the numbers printed in ../shared/model/CONTROLLER.md (copied below) and numpy/scipy
-computations on ../shared/model/reference.json's A, Bu, Bw, M, K, C (reference_lti.py); nothing
+References: the numbers printed in the project spec CONTROLLER.md (copied below) and numpy/scipy
+computations on tests/data/reference.json's A, Bu, Bw, M, K, C (reference_lti.py); nothing
 is taken from the project's Rust code. The bars B1, B2, B3, B8 of CONTROLLER.md section 6 are
 computed from the gain the FMU reports, with the closed loop
     u = -Kp (q - T ub) - Kv q' = -K x + Kp T ub,

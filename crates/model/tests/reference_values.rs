@@ -1,4 +1,4 @@
-//! The model against the independent reference values of shared/model/reference.json and
+//! The model against the independent reference values of tests/data/reference.json and
 //! SPEC.md section 5.
 
 mod common;

@@ -6,10 +6,11 @@ use nalgebra::{Complex, SMatrix, SVector};
 use seatvib_model::{InputVec, LinearModel, Vec10};
 use serde_json::Value;
 
-/// Path of the independent reference values (computed outside this crate).
+/// Path of the independent reference values (computed outside this crate; copied into the
+/// repository with their provenance: tests/data/README.md).
 pub const REFERENCE_PATH: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/../../../shared/model/reference.json"
+    "/../../tests/data/reference.json"
 );
 
 /// The parsed reference file. Panics with a clear message if it is missing: the tests must
@@ -18,7 +19,7 @@ pub fn reference() -> Value {
     let text = std::fs::read_to_string(REFERENCE_PATH).unwrap_or_else(|e| {
         panic!(
             "cannot read the model reference file {REFERENCE_PATH}: {e}. It is \
-             shared/model/reference.json, expected in ../shared beside the repository"
+             tests/data/reference.json of this repository (see tests/data/README.md)"
         )
     });
     serde_json::from_str(&text)
