@@ -270,7 +270,9 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
     }
     component.magic = 0;
     // The FMU states the master did not free: they are the instance's allocations too.
+    let slot = component.instance.table.slot();
     for address in component.instance.states.take_all() {
+        slot.remove_state(address);
         let state = address as *mut StateBox<M>;
         // SAFETY: recorded when made by Box::into_raw below and removed when freed, so this
         // is a live state of this FMU.
@@ -295,6 +297,7 @@ fn new_state<M: Model>(inst: &Instance<M>, snapshot: Snapshot<M>) -> fmi2FMUstat
     });
     let raw = Box::into_raw(boxed);
     inst.states.add(raw as usize);
+    inst.table.slot().add_state(raw as usize);
     raw as fmi2FMUstate
 }
 
@@ -619,17 +622,38 @@ pub unsafe fn set_string<M: Model>(
     }
 }
 
-/// Checks an `fmi2FMUstate` pointer.
+/// Looks up an `fmi2FMUstate` handle. Only a handle found among the live states of this model
+/// type (compared by address, before any read through it) is dereferenced; NULL, a foreign or
+/// freed state, or any other pointer gives `None`.
 ///
 /// # Safety
-/// `s` is NULL or a pointer made by this FMU's `get_fmu_state`/`de_serialize_fmu_state`.
-unsafe fn state_box<'a, M: Model>(s: fmi2FMUstate) -> Option<&'a mut StateBox<M>> {
-    if s.is_null() {
+/// Live states recorded in the registry are valid `StateBox<M>` allocations.
+unsafe fn state_box<'a, M: Model>(
+    inst: &Instance<M>,
+    s: fmi2FMUstate,
+) -> Option<&'a mut StateBox<M>> {
+    if s.is_null() || !inst.table.slot().is_state(s as usize) {
         return None;
     }
-    // SAFETY: caller contract.
+    // SAFETY: a live state of this model type (registered at creation, removed when freed).
     let b = unsafe { &mut *(s as *mut StateBox<M>) };
     (b.magic == <M as Magic>::STATE).then_some(b)
+}
+
+/// Refuses a pointer-to-handle argument (`fmi2FMUstate*`) that is itself a state handle (as
+/// fmusim 0.0.39 passes to fmi2FreeFMUstate): decided by comparing the pointer with the live
+/// state addresses, without reading through it.
+fn handle_for_pointer<M: Model>(
+    inst: &Instance<M>,
+    function: &str,
+    state: *mut fmi2FMUstate,
+) -> Option<Status> {
+    inst.table.slot().is_state(state as usize).then(|| {
+        inst.log.error(&format!(
+            "{function}: FMUstate is a state handle, not a pointer to one (pass the address \
+             of the fmi2FMUstate variable); nothing was done"
+        ))
+    })
 }
 
 /// `fmi2GetFMUstate`: reuses `*state` when it is a state of this FMU.
@@ -643,7 +667,10 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
             if state.is_null() {
                 return null_argument(inst, f, "FMUstate");
             }
-            if let Some(existing) = state_box::<M>(*state) {
+            if let Some(status) = handle_for_pointer(inst, f, state) {
+                return status;
+            }
+            if let Some(existing) = state_box::<M>(inst, *state) {
                 inst.snapshot_into(&mut existing.snapshot);
                 existing.serialized = None;
                 take_over(inst, existing);
@@ -663,11 +690,13 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     let f = "fmi2SetFMUstate";
     unsafe {
-        with_instance::<M>(c, f, mask::FMU_STATE, |inst| match state_box::<M>(state) {
-            Some(b) => inst.restore(&b.snapshot),
-            None => inst
-                .log
-                .error("fmi2SetFMUstate: FMUstate is NULL or not a state of this FMU"),
+        with_instance::<M>(c, f, mask::FMU_STATE, |inst| {
+            match state_box::<M>(inst, state) {
+                Some(b) => inst.restore(&b.snapshot),
+                None => inst
+                    .log
+                    .error("fmi2SetFMUstate: FMUstate is NULL or not a state of this FMU"),
+            }
         })
     }
 }
@@ -680,13 +709,20 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
     let f = "fmi2FreeFMUstate";
     unsafe {
         with_instance::<M>(c, f, mask::FMU_STATE, |inst| {
-            if state.is_null() || (*state).is_null() {
+            if state.is_null() {
                 return Status::Ok;
             }
-            match state_box::<M>(*state) {
+            if let Some(status) = handle_for_pointer(inst, f, state) {
+                return status;
+            }
+            if (*state).is_null() {
+                return Status::Ok;
+            }
+            match state_box::<M>(inst, *state) {
                 Some(b) => {
                     b.magic = 0;
                     b.owner.remove(*state as usize);
+                    inst.table.slot().remove_state(*state as usize);
                     drop(Box::from_raw(*state as *mut StateBox<M>));
                     *state = ptr::null_mut();
                     Status::Ok
@@ -714,7 +750,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
             if size.is_null() {
                 return null_argument(inst, f, "size");
             }
-            let Some(b) = state_box::<M>(state) else {
+            let Some(b) = state_box::<M>(inst, state) else {
                 return inst
                     .log
                     .error(&format!("{f}: FMUstate is NULL or not a state of this FMU"));
@@ -741,7 +777,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     let f = "fmi2SerializeFMUstate";
     unsafe {
         with_instance::<M>(c, f, mask::FMU_STATE, |inst| {
-            let Some(b) = state_box::<M>(state) else {
+            let Some(b) = state_box::<M>(inst, state) else {
                 return inst
                     .log
                     .error(&format!("{f}: FMUstate is NULL or not a state of this FMU"));
@@ -782,6 +818,9 @@ pub unsafe fn de_serialize_fmu_state<M: Model>(
             if state.is_null() {
                 return null_argument(inst, f, "FMUstate");
             }
+            if let Some(status) = handle_for_pointer(inst, f, state) {
+                return status;
+            }
             let Some(bytes) = slice(serialized as *const u8, size) else {
                 return null_argument(inst, f, "serializedState");
             };
@@ -789,7 +828,7 @@ pub unsafe fn de_serialize_fmu_state<M: Model>(
                 Ok(snapshot) => {
                     // A state of this FMU passed in is reused (as fmi2GetFMUstate does), so a
                     // master that hands its previous state back does not leak it.
-                    if let Some(existing) = state_box::<M>(*state) {
+                    if let Some(existing) = state_box::<M>(inst, *state) {
                         existing.snapshot = snapshot;
                         existing.serialized = None;
                         take_over(inst, existing);

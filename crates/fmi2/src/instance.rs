@@ -299,6 +299,11 @@ impl<M: Model> Table<M> {
     pub fn guid(&self) -> &str {
         &self.guid
     }
+
+    /// The registration this table lives in (also the registry of live FMU states).
+    pub fn slot(&self) -> &'static TableSlot<M> {
+        self.slot
+    }
 }
 
 impl<M: Model> Drop for Table<M> {
@@ -320,6 +325,9 @@ impl<M: Model> Drop for Table<M> {
 /// [`crate::export_fmu!`]), holding the table weakly while instances hold it.
 pub struct TableSlot<M: Model> {
     slot: Mutex<Weak<Table<M>>>,
+    /// Addresses of every live FMU state of this model type in the process (any instance):
+    /// a handle is only dereferenced after it is found here.
+    live_states: Mutex<Vec<usize>>,
 }
 
 impl<M: Model> TableSlot<M> {
@@ -327,7 +335,31 @@ impl<M: Model> TableSlot<M> {
     pub const fn new() -> Self {
         TableSlot {
             slot: Mutex::new(Weak::new()),
+            live_states: Mutex::new(Vec::new()),
         }
+    }
+
+    fn live(&self) -> std::sync::MutexGuard<'_, Vec<usize>> {
+        // Pushes and removals are whole, so a poisoned list is still consistent.
+        self.live_states
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+    }
+
+    /// Records a new live FMU state of this model type.
+    pub fn add_state(&self, address: usize) {
+        self.live().push(address);
+    }
+
+    /// Forgets a freed FMU state.
+    pub fn remove_state(&self, address: usize) {
+        self.live().retain(|&a| a != address);
+    }
+
+    /// True if `address` is a live FMU state of this model type (compares addresses only;
+    /// reads nothing behind them).
+    pub fn is_state(&self, address: usize) -> bool {
+        address != 0 && self.live().contains(&address)
     }
 
     /// The live table, or a new one if no instance holds it.

@@ -170,6 +170,14 @@ pub enum Hostile {
     ForeignStateSet(u8),
     /// `fmi2FreeFMUstate` with another FMU's FMU state.
     ForeignStateFree(u8),
+    /// One of this FMU's own live state handles passed where a pointer to a handle is expected
+    /// (what fmusim 0.0.39 does in fmi2FreeFMUstate). `which`: 0 fmi2FreeFMUstate,
+    /// 1 fmi2GetFMUstate, 2 fmi2DeSerializeFMUstate. The FMU must refuse without reading
+    /// through it, and the state must stay usable.
+    HandleAsPointer { i: u8, slot: u8, which: u8 },
+    /// A pointer to a (live) state handle passed where the handle is expected. `which`:
+    /// 0 fmi2SetFMUstate, 1 fmi2SerializedFMUstateSize, 2 fmi2SerializeFMUstate.
+    PointerAsHandle { i: u8, slot: u8, which: u8 },
 }
 
 /// One abstract call (instance and slot selectors are taken modulo what exists).
@@ -645,10 +653,20 @@ pub fn generate(seed: u64, md: &ModelDescription, hostile: bool) -> Vec<Action> 
                 null_out: rng.chance(0.15),
             },
             20 => Action::NullComponent(rng.below(NULL_COMPONENT_CALLS) as u8),
-            _ => Action::Hostile(match rng.below(3) {
+            _ => Action::Hostile(match rng.below(5) {
                 0 => Hostile::ForeignComponent(rng.below(NULL_COMPONENT_CALLS) as u8),
                 1 => Hostile::ForeignStateSet(k8(&mut rng)),
-                _ => Hostile::ForeignStateFree(k8(&mut rng)),
+                2 => Hostile::ForeignStateFree(k8(&mut rng)),
+                3 => Hostile::HandleAsPointer {
+                    i,
+                    slot,
+                    which: rng.below(3) as u8,
+                },
+                _ => Hostile::PointerAsHandle {
+                    i,
+                    slot,
+                    which: rng.below(3) as u8,
+                },
             }),
         };
         out.push(action);
@@ -2723,11 +2741,17 @@ impl Exec<'_, '_> {
     }
 
     fn hostile(&mut self, h: Hostile) -> Check {
+        if let Hostile::HandleAsPointer { i, slot, which }
+        | Hostile::PointerAsHandle { i, slot, which } = h
+        {
+            return self.own_handle_misuse(h, i, slot, which);
+        }
         if self.foreign.is_empty() {
             return Ok(());
         }
         let api = self.fmu.api;
         match h {
+            Hostile::HandleAsPointer { .. } | Hostile::PointerAsHandle { .. } => Ok(()),
             Hostile::ForeignComponent(which) => {
                 let fc = self.foreign[which as usize % self.foreign.len()].component;
                 if which as usize % NULL_COMPONENT_CALLS == 1 {
@@ -2783,6 +2807,89 @@ impl Exec<'_, '_> {
                 self.probe(k)
             }
         }
+    }
+
+    /// A live state handle of this FMU passed with one level of indirection too few or too
+    /// many: always refused with fmi2Error, the state unchanged and still usable.
+    fn own_handle_misuse(&mut self, h: Hostile, i: u8, slot: u8, which: u8) -> Check {
+        let Some(k) = self.pick(i) else {
+            return Ok(());
+        };
+        let Some(p) = self.slots[slot as usize % self.slots.len()]
+            .as_ref()
+            .map(|s| s.ptr)
+        else {
+            return Ok(());
+        };
+        let api = self.fmu.api;
+        let st = self.live[k].model.st;
+        let c = self.live[k].c;
+        let (f, status, what) = match (h, which % 3) {
+            (Hostile::HandleAsPointer { .. }, 0) => (
+                F::FreeFmuState,
+                // SAFETY: the point of the test: a handle where FMUstate* is expected.
+                watched(|| unsafe { (api.free_fmu_state)(c, p as *mut FmuState) }),
+                "a state handle as FMUstate*",
+            ),
+            (Hostile::HandleAsPointer { .. }, 1) => (
+                F::GetFmuState,
+                // SAFETY: as above.
+                watched(|| unsafe { (api.get_fmu_state)(c, p as *mut FmuState) }),
+                "a state handle as FMUstate*",
+            ),
+            (Hostile::HandleAsPointer { .. }, _) => {
+                let bytes = [0u8; 16];
+                (
+                    F::DeSerializeFmuState,
+                    // SAFETY: as above.
+                    watched(|| unsafe {
+                        (api.de_serialize_fmu_state)(
+                            c,
+                            bytes.as_ptr().cast(),
+                            bytes.len(),
+                            p as *mut FmuState,
+                        )
+                    }),
+                    "a state handle as FMUstate*",
+                )
+            }
+            (_, 0) => {
+                let mut handle = p;
+                let pp = &mut handle as *mut FmuState as FmuState;
+                (
+                    F::SetFmuState,
+                    // SAFETY: the point of the test: FMUstate* where the handle is expected.
+                    watched(|| unsafe { (api.set_fmu_state)(c, pp) }),
+                    "a pointer to a state handle as FMUstate",
+                )
+            }
+            (_, 1) => {
+                let mut handle = p;
+                let pp = &mut handle as *mut FmuState as FmuState;
+                let mut size = 0usize;
+                (
+                    F::SerializedFmuStateSize,
+                    // SAFETY: as above.
+                    watched(|| unsafe { (api.serialized_fmu_state_size)(c, pp, &mut size) }),
+                    "a pointer to a state handle as FMUstate",
+                )
+            }
+            _ => {
+                let mut handle = p;
+                let pp = &mut handle as *mut FmuState as FmuState;
+                let mut out = [0u8; 64];
+                (
+                    F::SerializeFmuState,
+                    // SAFETY: as above.
+                    watched(|| unsafe {
+                        (api.serialize_fmu_state)(c, pp, out.as_mut_ptr().cast(), out.len())
+                    }),
+                    "a pointer to a state handle as FMUstate",
+                )
+            }
+        };
+        self.check(f, Some(k), st, status, Allowed::ERROR, what)?;
+        self.probe(k)
     }
 
     /// Frees every state and instance left (cleanup is checked for crashes and status).

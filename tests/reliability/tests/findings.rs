@@ -301,3 +301,89 @@ fn accepted_parameters_give_a_steppable_model() {
         logger::clear();
     }
 }
+
+/// fmusim 0.0.39 (Reference-FMUs) calls `fmi2FreeFMUstate(c, state)` with the state handle
+/// itself instead of a pointer to it; the layer read `*FMUstate` through the handle and
+/// crashed (SIGSEGV). Every function taking `fmi2FMUstate*` must recognise a live handle
+/// passed there, and every function taking `fmi2FMUstate` must refuse a pointer that is not a
+/// live state (a pointer to a handle, a freed handle), all with fmi2Error and a message,
+/// leaving the state usable.
+#[test]
+fn state_handle_passed_as_a_pointer_to_one_is_refused() {
+    let _alone = seatvib_reliability::rss_exclusive();
+    for fmu in fmus() {
+        let api = &fmu.api;
+        let mut inst = fmu.instantiate("h", 5).unwrap();
+        inst.initialize(0.0).unwrap();
+        let h = fmu.md.default_step.unwrap_or(1e-3);
+        inst.step(0.0, h).unwrap();
+        let mut s: FmuState = ptr::null_mut();
+        // SAFETY: live component; pointer to a NULL handle.
+        assert_eq!(unsafe { (api.get_fmu_state)(inst.c, &mut s) }, OK);
+        assert!(!s.is_null());
+        let as_pointer = s as *mut FmuState;
+        let bytes = [0u8; 16];
+        logger::clear();
+        // SAFETY: the misuse under test; the FMU must not read through `as_pointer`.
+        let refused = unsafe {
+            [
+                ("fmi2FreeFMUstate", (api.free_fmu_state)(inst.c, as_pointer)),
+                ("fmi2GetFMUstate", (api.get_fmu_state)(inst.c, as_pointer)),
+                (
+                    "fmi2DeSerializeFMUstate",
+                    (api.de_serialize_fmu_state)(
+                        inst.c,
+                        bytes.as_ptr().cast(),
+                        bytes.len(),
+                        as_pointer,
+                    ),
+                ),
+            ]
+        };
+        let records = logger::take();
+        for (f, status) in refused {
+            assert_eq!(
+                status,
+                ERROR,
+                "{}: {f} with a handle as FMUstate*",
+                fmu.id()
+            );
+            let expected = format!("{f}: FMUstate is a state handle, not a pointer to one");
+            assert!(
+                records
+                    .iter()
+                    .any(|r| r.status == ERROR && r.message.starts_with(&expected)),
+                "{}: no '{expected}' logged; got {:?}",
+                fmu.id(),
+                records.iter().map(|r| &r.message).collect::<Vec<_>>()
+            );
+        }
+        // A pointer to the handle where the handle is expected.
+        let mut handle = s;
+        let pointer_to_handle = &mut handle as *mut FmuState as FmuState;
+        let mut size = 0usize;
+        // SAFETY: the misuse under test; the FMU must not read through it as a state.
+        unsafe {
+            assert_eq!((api.set_fmu_state)(inst.c, pointer_to_handle), ERROR);
+            assert_eq!(
+                (api.serialized_fmu_state_size)(inst.c, pointer_to_handle, &mut size),
+                ERROR
+            );
+        }
+        assert_eq!(size, 0);
+        // The state survived every refusal: restore it, serialize it, free it properly.
+        // SAFETY: live component and state.
+        unsafe {
+            assert_eq!((api.set_fmu_state)(inst.c, s), OK, "{}", fmu.id());
+            assert_eq!((api.serialized_fmu_state_size)(inst.c, s, &mut size), OK);
+            assert!(size > 0);
+            let freed = s;
+            assert_eq!((api.free_fmu_state)(inst.c, &mut s), OK);
+            assert!(s.is_null());
+            // A freed handle is not a state any more (checked by address, not read).
+            assert_eq!((api.set_fmu_state)(inst.c, freed), ERROR);
+        }
+        inst.step(h, h).unwrap();
+        logger::clear();
+    }
+}
