@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="SeatedBody5DOF" guid="{1bba2532-327f-831b-8b51-637634297830}" description="5-DOF seated human body (femur/pelvis/vertebra, head, viscera) in the sagittal plane: seat motion and actuator loads in, body motion and seat loads out. Linearised about static equilibrium, exact zero-order-hold stepping." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="SeatedBody5DOF" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <ModelExchange modelIdentifier="SeatedBody5DOF" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="SeatedBody5DOF" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -184,34 +185,34 @@
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="x1_dot" valueReference="40" description="Rate of fore-and-aft displacement of the seat contact point P1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real derivative="36" unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="z1_dot" valueReference="41" description="Rate of vertical displacement of P1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real derivative="37" unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="theta1_dot" valueReference="42" description="Rate of pitch of body 1 (femur, pelvis, vertebra), forward +" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real derivative="38" unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="theta2_dot" valueReference="43" description="Rate of pitch of the head and neck, forward +" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real derivative="39" unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="s3_dot" valueReference="44" description="Rate of viscera displacement along its axis in body 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real derivative="40" unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="x1_ddot" valueReference="45" description="Absolute acceleration of fore-and-aft displacement of the seat contact point P1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real derivative="41" unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="z1_ddot" valueReference="46" description="Absolute acceleration of vertical displacement of P1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real derivative="42" unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="theta1_ddot" valueReference="47" description="Absolute acceleration of pitch of body 1 (femur, pelvis, vertebra), forward +" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
+      <Real derivative="43" unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="theta2_ddot" valueReference="48" description="Absolute acceleration of pitch of the head and neck, forward +" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s2"/>
+      <Real derivative="44" unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="s3_ddot" valueReference="49" description="Absolute acceleration of viscera displacement along its axis in body 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real derivative="45" unit="m/s2"/>
     </ScalarVariable>
     <ScalarVariable name="head_ax" valueReference="50" description="Absolute fore-and-aft acceleration of the head centre G2 (linearised)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2" displayUnit="g"/>
@@ -231,27 +232,39 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies="27 28 29 30 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="47" dependencies="27 28 29 30 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="48" dependencies="27 28 29 30 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="49" dependencies="27 28 29 30 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="27 28 29 30 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="27 28 29 30 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="27 28 29 30 31 32 33 34 35" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="27 30 33" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="54" dependencies="28 31 34" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="55" dependencies="29 32 35" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="36" dependencies="36" dependenciesKind="dependent"/>
+      <Unknown index="37" dependencies="37" dependenciesKind="dependent"/>
+      <Unknown index="38" dependencies="38" dependenciesKind="dependent"/>
+      <Unknown index="39" dependencies="39" dependenciesKind="dependent"/>
+      <Unknown index="40" dependencies="40" dependenciesKind="dependent"/>
+      <Unknown index="41" dependencies="41" dependenciesKind="dependent"/>
+      <Unknown index="42" dependencies="42" dependenciesKind="dependent"/>
+      <Unknown index="43" dependencies="43" dependenciesKind="dependent"/>
+      <Unknown index="44" dependencies="44" dependenciesKind="dependent"/>
+      <Unknown index="45" dependencies="45" dependenciesKind="dependent"/>
+      <Unknown index="46" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="27 30 33 36 41" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="28 31 34 37 42" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="29 32 35 38 43" dependenciesKind="dependent dependent dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="41" dependencies="41" dependenciesKind="dependent"/>
+      <Unknown index="42" dependencies="42" dependenciesKind="dependent"/>
+      <Unknown index="43" dependencies="43" dependenciesKind="dependent"/>
+      <Unknown index="44" dependencies="44" dependenciesKind="dependent"/>
+      <Unknown index="45" dependencies="45" dependenciesKind="dependent"/>
+      <Unknown index="46" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>

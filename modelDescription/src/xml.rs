@@ -67,13 +67,14 @@ impl Attrs {
     }
 }
 
-/// Renders the complete `modelDescription.xml` of a Co-Simulation-only FMU.
+/// Renders the complete `modelDescription.xml` of an FMU (Co-Simulation, and Model Exchange
+/// when the model's capabilities say so).
 ///
 /// `generation_date_and_time` is the `generationDateAndTime` attribute
 /// (`YYYY-MM-DDThh:mm:ssZ`). Refuses a description that [`check`] rejects, and a malformed date.
 ///
-/// Element order is the schema's: CoSimulation, UnitDefinitions, TypeDefinitions,
-/// LogCategories, DefaultExperiment, ModelVariables, ModelStructure; empty optional elements
+/// Element order is the schema's: ModelExchange, CoSimulation, UnitDefinitions, TypeDefinitions,
+/// LogCategories, DefaultExperiment, ModelVariables, ModelStructure (Outputs, Derivatives, InitialUnknowns); empty optional elements
 /// are left out.
 pub fn render(desc: &Description, generation_date_and_time: &str) -> Result<String, String> {
     check(desc)?;
@@ -97,16 +98,40 @@ pub fn render(desc: &Description, generation_date_and_time: &str) -> Result<Stri
         .add("numberOfEventIndicators", "0");
     let _ = writeln!(x, "<fmiModelDescription{}>", root.0);
 
+    // Both interfaces' attributes come from the model's one Capabilities declaration, which
+    // the FMI layer also reads to refuse what is not provided.
+    let caps = &desc.capabilities;
+    let yes_no = |b: bool| if b { "true" } else { "false" };
+    if caps.model_exchange {
+        let mut me = Attrs::new();
+        me.add("modelIdentifier", info.model_identifier)
+            .add("completedIntegratorStepNotNeeded", "true")
+            .add("canBeInstantiatedOnlyOncePerProcess", "false")
+            .add("canNotUseMemoryManagementFunctions", "true")
+            .add("canGetAndSetFMUstate", "true")
+            .add("canSerializeFMUstate", "true")
+            .add(
+                "providesDirectionalDerivative",
+                yes_no(caps.directional_derivatives),
+            );
+        let _ = writeln!(x, "  <ModelExchange{}/>", me.0);
+    }
     let mut cs = Attrs::new();
     cs.add("modelIdentifier", info.model_identifier)
         .add("canHandleVariableCommunicationStepSize", "true")
-        .add("canInterpolateInputs", "false")
-        .add("maxOutputDerivativeOrder", "0")
+        .add("canInterpolateInputs", yes_no(caps.can_interpolate_inputs))
+        .add(
+            "maxOutputDerivativeOrder",
+            &caps.max_output_derivative_order.to_string(),
+        )
         .add("canBeInstantiatedOnlyOncePerProcess", "false")
         .add("canNotUseMemoryManagementFunctions", "true")
         .add("canGetAndSetFMUstate", "true")
         .add("canSerializeFMUstate", "true")
-        .add("providesDirectionalDerivative", "false");
+        .add(
+            "providesDirectionalDerivative",
+            yes_no(caps.directional_derivatives),
+        );
     let _ = writeln!(x, "  <CoSimulation{}/>", cs.0);
 
     render_units(desc, &mut x);
@@ -129,7 +154,13 @@ pub fn render(desc: &Description, generation_date_and_time: &str) -> Result<Stri
 
     x.push_str("  <ModelVariables>\n");
     for (vr, v) in desc.variables.iter().enumerate() {
-        render_variable(vr, v, &mut x);
+        // A state derivative names its state (1-based index) in `derivative`.
+        let derivative_of = desc
+            .derivatives
+            .iter()
+            .position(|&d| d == vr)
+            .map(|i| desc.states[i]);
+        render_variable(vr, v, derivative_of, &mut x);
     }
     x.push_str("  </ModelVariables>\n");
 
@@ -188,7 +219,7 @@ fn render_types(desc: &Description, x: &mut String) {
     x.push_str("  </TypeDefinitions>\n");
 }
 
-fn render_variable(vr: usize, v: &Variable, x: &mut String) {
+fn render_variable(vr: usize, v: &Variable, derivative_of: Option<usize>, x: &mut String) {
     let mut a = Attrs::new();
     a.add("name", &v.name)
         .add("valueReference", &vr.to_string())
@@ -206,6 +237,9 @@ fn render_variable(vr: usize, v: &Variable, x: &mut String) {
     let mut t = Attrs::new();
     let tag = match v.var_type {
         VarType::Real => {
+            if let Some(state) = derivative_of {
+                t.add("derivative", &(state + 1).to_string());
+            }
             t.opt("unit", v.unit.unwrap_or(""))
                 .opt("displayUnit", v.display_unit.unwrap_or(""));
             // Infinite bounds mean "unbounded": no attribute.
@@ -259,6 +293,18 @@ fn dependency_attrs(a: &mut Attrs, deps: &[usize]) {
     }
 }
 
+/// The direct dependencies of variable `i` on the inputs and (ME) the continuous states,
+/// sorted.
+fn continuous_dependencies(desc: &Description, i: usize) -> Vec<usize> {
+    let mut deps = desc.variables[i].depends_on.clone();
+    if let Some(states) = desc.state_dependencies.get(i) {
+        deps.extend_from_slice(states);
+    }
+    deps.sort_unstable();
+    deps.dedup();
+    deps
+}
+
 fn render_structure(desc: &Description, x: &mut String) {
     let vars = &desc.variables;
     let outputs: Vec<usize> = (0..vars.len())
@@ -273,18 +319,28 @@ fn render_structure(desc: &Description, x: &mut String) {
     }
     x.push_str("  <ModelStructure>\n");
     if !outputs.is_empty() {
-        // At communication points the knowns are the inputs (a Co-Simulation FMU exposes no
-        // states): list the direct feedthrough exactly; "" means none.
+        // At communication points (CS) the knowns are the inputs; in continuous-time mode (ME)
+        // also the continuous states: list the direct dependencies exactly; "" means none.
         x.push_str("    <Outputs>\n");
         for &i in &outputs {
-            let mut deps = vars[i].depends_on.clone();
-            deps.sort_unstable();
+            let deps = continuous_dependencies(desc, i);
             let mut a = Attrs::new();
             a.add("index", &(i + 1).to_string());
             dependency_attrs(&mut a, &deps);
             let _ = writeln!(x, "      <Unknown{}/>", a.0);
         }
         x.push_str("    </Outputs>\n");
+    }
+    if !desc.derivatives.is_empty() {
+        x.push_str("    <Derivatives>\n");
+        for &i in &desc.derivatives {
+            let deps = continuous_dependencies(desc, i);
+            let mut a = Attrs::new();
+            a.add("index", &(i + 1).to_string());
+            dependency_attrs(&mut a, &deps);
+            let _ = writeln!(x, "      <Unknown{}/>", a.0);
+        }
+        x.push_str("    </Derivatives>\n");
     }
     if !initial.is_empty() {
         // In Initialization Mode the knowns are the inputs and the variables with

@@ -7,7 +7,10 @@
 //! modelDescription writer the table ([`description`]) and the documentation prose
 //! ([`documentation_html`]).
 
-use seatvib_fmi2::{DefaultExperiment, Model, ModelInfo, TableBuilder, Variable as Var};
+use seatvib_fmi2::{
+    Capabilities, DefaultExperiment, Known, Model, ModelInfo, TableBuilder, Unknown,
+    Variable as Var,
+};
 use seatvib_model::{
     InputVec, LinearModel, Params, PlantSimulator, Vec10, Vec5, N_PARAMS, PARAMETERS,
 };
@@ -180,6 +183,96 @@ impl Model for Plant {
         },
         enum_types: &[],
     };
+
+    const CAPABILITIES: Capabilities = Capabilities {
+        model_exchange: true,
+        directional_derivatives: true,
+        ..Capabilities::CO_SIMULATION
+    };
+
+    /// The ten states x = [q; q'] are the outputs x1 .. s3_dot.
+    fn state_vars(vars: &PlantVars) -> Vec<usize> {
+        (vars.outputs..vars.outputs + 10).collect()
+    }
+
+    /// der(q) = q' (the outputs x1_dot ..), der(q') = q'' (the outputs x1_ddot ..).
+    fn derivative_vars(vars: &PlantVars) -> Vec<usize> {
+        (vars.outputs + 5..vars.outputs + 15).collect()
+    }
+
+    fn continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(self.sim.x.as_slice());
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.sim.x.as_mut_slice().copy_from_slice(x);
+    }
+
+    fn derivatives(&self, vars: &PlantVars, values: &[f64], _t: f64, dx: &mut [f64]) {
+        let v = Self::input_vector(vars, values);
+        let qdd = self.sim.accelerations(&v);
+        dx[..5].copy_from_slice(&self.sim.x.as_slice()[5..]);
+        dx[5..].copy_from_slice(qdd.as_slice());
+    }
+
+    fn partial(&self, vars: &PlantVars, unknown: Unknown, known: Known) -> Option<f64> {
+        let m = self.sim.model();
+        // The row of x' = A x + B v, or of an output y = C x + D v.
+        let input = |vr: usize| vr.checked_sub(vars.inputs).filter(|&i| i < 9);
+        let state_row = |row: usize| -> Option<f64> {
+            match known {
+                Known::State(j) => (m.a[(row, j)] != 0.0 || row >= 5).then_some(m.a[(row, j)]),
+                Known::Input(vr) => {
+                    let i = input(vr)?;
+                    (row >= 5).then_some(m.b[(row, i)])
+                }
+            }
+        };
+        let output = match unknown {
+            Unknown::Derivative(i) => return state_row(i),
+            Unknown::Output(vr) => vr.checked_sub(vars.outputs).filter(|&o| o < N_OUTPUTS)?,
+        };
+        match output {
+            // Positions and rates are states: no feedthrough.
+            0..=9 => match known {
+                Known::State(j) => (j == output).then_some(1.0),
+                Known::Input(_) => None,
+            },
+            // Accelerations: the lower rows of A and B.
+            10..=14 => state_row(output - 5),
+            // head_ax = x1'' + nz theta1'' + hz theta2'', head_az = z1'' - nx theta1'' - hx theta2''.
+            15 | 16 => {
+                let p = &m.params;
+                let w = if output == 15 {
+                    [(5, 1.0), (7, p.nz), (8, p.hz)]
+                } else {
+                    [(6, 1.0), (7, -p.nx), (8, -p.hx)]
+                };
+                let mut sum = 0.0;
+                for (row, c) in w {
+                    sum += c * state_row(row)?;
+                }
+                Some(sum)
+            }
+            // seat loads: k (x - xs) + c (x' - xs') - F, per axis a = 0, 1, 2.
+            _ => {
+                let a = output - 17;
+                let p = &m.params;
+                let (k, c) = [(p.kx, p.cx), (p.kz, p.cz), (p.ktheta, p.ctheta)][a];
+                match known {
+                    Known::State(j) if j == a => Some(k),
+                    Known::State(j) if j == a + 5 => Some(c),
+                    Known::Input(vr) => match input(vr)? {
+                        i if i == a => Some(-k),
+                        i if i == a + 3 => Some(-c),
+                        i if i == a + 6 => Some(-1.0),
+                        _ => None,
+                    },
+                    Known::State(_) => None,
+                }
+            }
+        }
+    }
 
     fn declare(t: &mut TableBuilder) -> PlantVars {
         let params = t.add_all(

@@ -97,7 +97,11 @@ def test_model_description_capabilities(plant_md):
     cs = md.coSimulation
     assert cs is not None, "no <CoSimulation> element"
     assert cs.modelIdentifier == PLANT_ID
-    assert md.modelExchange is None, "declares ModelExchange, which the FMU refuses"
+    me = md.modelExchange
+    assert me is not None, "no <ModelExchange> element"
+    assert me.modelIdentifier == PLANT_ID, "one binary serves both interfaces"
+    assert me.providesDirectionalDerivative is True and cs.providesDirectionalDerivative is True
+    assert [d.variable.derivative.name for d in md.derivatives] == STATES
     assert cs.canHandleVariableCommunicationStepSize is True
     assert cs.canGetAndSetFMUstate is True
     assert cs.canSerializeFMUstate is True
@@ -248,8 +252,11 @@ def test_output_dependencies(plant_md, reference):
     deps = {}
     for u in plant_md.outputs:
         deps[u.variable.name] = None if u.dependencies is None else {d.name for d in u.dependencies}
+    # With <ModelExchange> the knowns are the inputs and the continuous states (FMI 2.0.5,
+    # ModelStructure); direct feedthrough is the input part.
     for n in STATES:
-        assert deps[n] == set(), f"{n} has no direct feedthrough, declares {deps[n]}"
+        assert deps[n] == {n}, f"{n} is a state: depends on itself only, declares {deps[n]}"
+    inputs_of = {n: (d & set(INPUTS) if d is not None else None) for n, d in deps.items()}
     B = reference.B
     p = reference.p
     rows = {n: B[5 + i] for i, n in enumerate(Q)}
@@ -260,15 +267,17 @@ def test_output_dependencies(plant_md, reference):
         scale = np.max(np.abs(row))
         numeric = {INPUTS[j] for j in range(len(INPUTS)) if abs(row[j]) > 1e-12 * scale}
         assert deps[n] is not None, f"{n}: dependencies attribute missing (means 'all')"
-        assert numeric <= deps[n], f"{n} depends directly on {sorted(numeric - deps[n])} too"
-        assert deps[n] <= set(INPUTS), f"{n}: dependencies {deps[n]} beyond the inputs"
+        assert numeric <= inputs_of[n], f"{n} depends directly on {sorted(numeric - deps[n])} too"
+        assert deps[n] <= set(INPUTS) | set(STATES), f"{n}: dependencies {deps[n]} beyond inputs and states"
     exact = {
         "seat_Fx": {"seat_x", "seat_vx", "Fx"},
         "seat_Fz": {"seat_z", "seat_vz", "Fz"},
         "seat_My": {"seat_pitch", "seat_pitch_rate", "My"},
     }
-    for n, want in exact.items():
-        assert deps[n] == want, f"{n}: dependencies {deps[n]}, want {want}"
+    for axis, (n, want) in enumerate(exact.items()):
+        assert inputs_of[n] == want, f"{n}: input dependencies {inputs_of[n]}, want {want}"
+        states = {Q[axis], Q[axis] + "_dot"}
+        assert deps[n] - want == states, f"{n}: state dependencies {deps[n] - want}, want {states}"
 
 
 # =============================================================================================
@@ -652,11 +661,18 @@ def test_wrong_guid_refused(make_plant, kind):
     assert_logged(p, 0, "guid")
 
 
-def test_model_exchange_refused(make_plant):
+def test_model_exchange_accepted(make_plant):
     p = make_plant()
     comp = _raw_instantiate(p, fmu_type=FMI2_MODEL_EXCHANGE)
-    assert comp is None, "fmi2Instantiate accepted fmi2ModelExchange for a CS-only FMU"
-    assert_logged(p, 0, "modelexchange", "model exchange", "co-simulation", "cosimulation", "fmutype")
+    assert comp is not None, "fmi2Instantiate refused fmi2ModelExchange although <ModelExchange> is declared"
+
+
+@pytest.mark.parametrize("fmu_type", [2, -1])
+def test_unknown_fmu_type_refused(make_plant, fmu_type):
+    p = make_plant()
+    comp = _raw_instantiate(p, fmu_type=fmu_type)
+    assert comp is None, f"fmi2Instantiate accepted fmuType {fmu_type}"
+    assert_logged(p, 0, "fmutype")
 
 
 STATE_MACHINE_WORDS = ("illegal", "sequence", "not allowed", "initializ", "state", "terminated")

@@ -11,7 +11,8 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
 use crate::ffi::*;
-use crate::instance::{mask, Instance, Kind, Logger, Snapshot, StateList, Status, TableSlot};
+use crate::instance::{Instance, Kind, Logger, Snapshot, StateList, Status, TableSlot};
+use crate::machine::{Function, Interface};
 use crate::model::Model;
 
 const COMPONENT_MAGIC: u64 = 0x5345_4154_5649_4232; // "SEATVIB2"
@@ -77,7 +78,7 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 unsafe fn with_instance<M: Model>(
     c: fmi2Component,
     function: &str,
-    allowed: u8,
+    which: Function,
     body: impl FnOnce(&mut Instance<M>) -> Status,
 ) -> fmi2Status {
     if c.is_null() {
@@ -93,8 +94,14 @@ unsafe fn with_instance<M: Model>(
         if instance.log.tracing() {
             instance.log.trace(function);
         }
-        match instance.allowed(function, allowed) {
-            Ok(()) => body(instance),
+        match instance.allowed(function, which) {
+            Ok(()) => {
+                let status = body(instance);
+                if status <= Status::Warning {
+                    instance.advance(which);
+                }
+                status
+            }
             Err(status) => status,
         }
     }));
@@ -226,25 +233,33 @@ pub unsafe fn instantiate<M: Model>(
             }
             Some(_) => {}
         }
-        if fmu_type != FMI2_CO_SIMULATION {
-            let kind = if fmu_type == FMI2_MODEL_EXCHANGE {
-                "ModelExchange".to_string()
-            } else {
-                format!("fmuType {fmu_type}")
-            };
-            log.error(&format!(
-                "fmi2Instantiate: {kind} is not supported: {} is a Co-Simulation FMU only",
-                M::INFO.model_identifier
-            ));
-            return ptr::null_mut();
-        }
+        let interface = match fmu_type {
+            FMI2_CO_SIMULATION => Interface::CoSimulation,
+            FMI2_MODEL_EXCHANGE if M::CAPABILITIES.model_exchange => Interface::ModelExchange,
+            FMI2_MODEL_EXCHANGE => {
+                log.error(&format!(
+                    "fmi2Instantiate: ModelExchange is not supported: {} is a Co-Simulation FMU \
+                     only",
+                    M::INFO.model_identifier
+                ));
+                return ptr::null_mut();
+            }
+            other => {
+                log.error(&format!(
+                    "fmi2Instantiate: fmuType {other} is neither fmi2ModelExchange (0) nor \
+                     fmi2CoSimulation (1)"
+                ));
+                return ptr::null_mut();
+            }
+        };
         // The resource location may be NULL or any file URI form; this FMU reads no resources.
         // SAFETY: as above.
         let resources = unsafe { c_str(resource_location) };
-        let instance = Instance::<M>::new(log, &name, table);
+        let instance = Instance::<M>::new(log, &name, table, interface);
         instance.log.event(&format!(
-            "instantiated {} (GUID {expected}), resources at {}",
+            "instantiated {} as {} (GUID {expected}), resources at {}",
             M::INFO.model_identifier,
+            interface.name(),
             resources.as_deref().unwrap_or("(none)")
         ));
         Box::into_raw(Box::new(Component {
@@ -324,7 +339,7 @@ pub unsafe fn set_debug_logging<M: Model>(
 ) -> fmi2Status {
     let f = "fmi2SetDebugLogging";
     unsafe {
-        with_instance::<M>(c, f, mask::SET_DEBUG_LOGGING, |inst| {
+        with_instance::<M>(c, f, Function::SetDebugLogging, |inst| {
             let Some(list) = slice(categories, n_categories) else {
                 return null_argument(inst, f, "categories");
             };
@@ -354,9 +369,12 @@ pub unsafe fn setup_experiment<M: Model>(
     stop_time: fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        with_instance::<M>(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |inst| {
-            inst.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))
-        })
+        with_instance::<M>(
+            c,
+            "fmi2SetupExperiment",
+            Function::SetupExperiment,
+            |inst| inst.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time)),
+        )
     }
 }
 
@@ -367,7 +385,7 @@ pub unsafe fn setup_experiment<M: Model>(
 pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     let f = "fmi2EnterInitializationMode";
     unsafe {
-        with_instance::<M>(c, f, mask::ENTER_INITIALIZATION_MODE, |inst| {
+        with_instance::<M>(c, f, Function::EnterInitializationMode, |inst| {
             inst.enter_initialization_mode()
         })
     }
@@ -380,7 +398,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Statu
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     let f = "fmi2ExitInitializationMode";
     unsafe {
-        with_instance::<M>(c, f, mask::EXIT_INITIALIZATION_MODE, |inst| {
+        with_instance::<M>(c, f, Function::ExitInitializationMode, |inst| {
             inst.exit_initialization_mode()
         })
     }
@@ -391,7 +409,11 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
 /// # Safety
 /// FMI 2.0 argument contract.
 pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsafe { with_instance::<M>(c, "fmi2Terminate", mask::TERMINATE, |inst| inst.terminate()) }
+    unsafe {
+        with_instance::<M>(c, "fmi2Terminate", Function::Terminate, |inst| {
+            inst.terminate()
+        })
+    }
 }
 
 /// `fmi2Reset`.
@@ -399,7 +421,7 @@ pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
 /// # Safety
 /// FMI 2.0 argument contract.
 pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsafe { with_instance::<M>(c, "fmi2Reset", mask::RESET, |inst| inst.reset()) }
+    unsafe { with_instance::<M>(c, "fmi2Reset", Function::Reset, |inst| inst.reset()) }
 }
 
 /// `fmi2GetReal`.
@@ -414,7 +436,7 @@ pub unsafe fn get_real<M: Model>(
 ) -> fmi2Status {
     let f = "fmi2GetReal";
     unsafe {
-        with_instance::<M>(c, f, mask::GET, |inst| {
+        with_instance::<M>(c, f, Function::Get, |inst| {
             let Some(vrs) = slice(vr, nvr) else {
                 return null_argument(inst, f, "vr");
             };
@@ -436,7 +458,7 @@ unsafe fn get_int_like<M: Model>(
     value: *mut c_int,
 ) -> fmi2Status {
     unsafe {
-        with_instance::<M>(c, f, mask::GET, |inst| {
+        with_instance::<M>(c, f, Function::Get, |inst| {
             let Some(vrs) = slice(vr, nvr) else {
                 return null_argument(inst, f, "vr");
             };
@@ -507,7 +529,7 @@ pub unsafe fn get_string<M: Model>(
 ) -> fmi2Status {
     let f = "fmi2GetString";
     unsafe {
-        with_instance::<M>(c, f, mask::GET, |inst| {
+        with_instance::<M>(c, f, Function::Get, |inst| {
             let Some(vrs) = slice(vr, nvr) else {
                 return null_argument(inst, f, "vr");
             };
@@ -531,7 +553,7 @@ pub unsafe fn set_real<M: Model>(
 ) -> fmi2Status {
     let f = "fmi2SetReal";
     unsafe {
-        with_instance::<M>(c, f, mask::SET, |inst| {
+        with_instance::<M>(c, f, Function::Set, |inst| {
             let Some(vrs) = slice(vr, nvr) else {
                 return null_argument(inst, f, "vr");
             };
@@ -553,7 +575,7 @@ unsafe fn set_int_like<M: Model>(
     value: *const c_int,
 ) -> fmi2Status {
     unsafe {
-        with_instance::<M>(c, f, mask::SET, |inst| {
+        with_instance::<M>(c, f, Function::Set, |inst| {
             let Some(vrs) = slice(vr, nvr) else {
                 return null_argument(inst, f, "vr");
             };
@@ -610,7 +632,7 @@ pub unsafe fn set_string<M: Model>(
 ) -> fmi2Status {
     let f = "fmi2SetString";
     unsafe {
-        with_instance::<M>(c, f, mask::SET, |inst| {
+        with_instance::<M>(c, f, Function::Set, |inst| {
             let Some(vrs) = slice(vr, nvr) else {
                 return null_argument(inst, f, "vr");
             };
@@ -663,7 +685,7 @@ fn handle_for_pointer<M: Model>(
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     let f = "fmi2GetFMUstate";
     unsafe {
-        with_instance::<M>(c, f, mask::FMU_STATE, |inst| {
+        with_instance::<M>(c, f, Function::FmuState, |inst| {
             if state.is_null() {
                 return null_argument(inst, f, "FMUstate");
             }
@@ -690,7 +712,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     let f = "fmi2SetFMUstate";
     unsafe {
-        with_instance::<M>(c, f, mask::FMU_STATE, |inst| {
+        with_instance::<M>(c, f, Function::FmuState, |inst| {
             match state_box::<M>(inst, state) {
                 Some(b) => inst.restore(&b.snapshot),
                 None => inst
@@ -708,7 +730,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     let f = "fmi2FreeFMUstate";
     unsafe {
-        with_instance::<M>(c, f, mask::FMU_STATE, |inst| {
+        with_instance::<M>(c, f, Function::FmuState, |inst| {
             if state.is_null() {
                 return Status::Ok;
             }
@@ -746,7 +768,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
 ) -> fmi2Status {
     let f = "fmi2SerializedFMUstateSize";
     unsafe {
-        with_instance::<M>(c, f, mask::FMU_STATE, |inst| {
+        with_instance::<M>(c, f, Function::FmuState, |inst| {
             if size.is_null() {
                 return null_argument(inst, f, "size");
             }
@@ -776,7 +798,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     let f = "fmi2SerializeFMUstate";
     unsafe {
-        with_instance::<M>(c, f, mask::FMU_STATE, |inst| {
+        with_instance::<M>(c, f, Function::FmuState, |inst| {
             let Some(b) = state_box::<M>(inst, state) else {
                 return inst
                     .log
@@ -814,7 +836,7 @@ pub unsafe fn de_serialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     let f = "fmi2DeSerializeFMUstate";
     unsafe {
-        with_instance::<M>(c, f, mask::FMU_STATE, |inst| {
+        with_instance::<M>(c, f, Function::FmuState, |inst| {
             if state.is_null() {
                 return null_argument(inst, f, "FMUstate");
             }
@@ -843,14 +865,198 @@ pub unsafe fn de_serialize_fmu_state<M: Model>(
     }
 }
 
-/// Refuses a function this FMU does not provide (declared so in modelDescription.xml).
+/// Refuses a function this FMU does not provide (declared so in modelDescription.xml, from
+/// [`Model::CAPABILITIES`]).
 ///
 /// # Safety
 /// FMI 2.0 argument contract.
-pub unsafe fn unsupported<M: Model>(c: fmi2Component, function: &str, why: &str) -> fmi2Status {
+pub unsafe fn unsupported<M: Model>(
+    c: fmi2Component,
+    function: &str,
+    which: Function,
+    why: &str,
+) -> fmi2Status {
     unsafe {
-        with_instance::<M>(c, function, mask::ANY, |inst| {
+        with_instance::<M>(c, function, which, |inst| {
             inst.log.error(&format!("{function}: not supported: {why}"))
+        })
+    }
+}
+
+/// `fmi2GetDirectionalDerivative` (refused unless the model declares
+/// `providesDirectionalDerivative`).
+///
+/// # Safety
+/// FMI 2.0 argument contract.
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: fmi2Component,
+    unknown: *const fmi2ValueReference,
+    n_unknown: usize,
+    known: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    let f = "fmi2GetDirectionalDerivative";
+    if !M::CAPABILITIES.directional_derivatives {
+        return unsafe {
+            unsupported::<M>(
+                c,
+                f,
+                Function::GetDirectionalDerivative,
+                "providesDirectionalDerivative is false",
+            )
+        };
+    }
+    unsafe {
+        with_instance::<M>(c, f, Function::GetDirectionalDerivative, |inst| {
+            let Some(unknowns) = slice(unknown, n_unknown) else {
+                return null_argument(inst, f, "vUnknown_ref");
+            };
+            let Some(knowns) = slice(known, n_known) else {
+                return null_argument(inst, f, "vKnown_ref");
+            };
+            let Some(dv_known) = slice(dv_known, n_known) else {
+                return null_argument(inst, f, "dvKnown");
+            };
+            let Some(dv_unknown) = slice_mut(dv_unknown, n_unknown) else {
+                return null_argument(inst, f, "dvUnknown");
+            };
+            inst.directional_derivative(unknowns, knowns, dv_known, dv_unknown)
+        })
+    }
+}
+
+/// `fmi2EnterEventMode`, `fmi2EnterContinuousTimeMode` (ME): state changes only.
+///
+/// # Safety
+/// FMI 2.0 argument contract.
+pub unsafe fn enter_mode<M: Model>(
+    c: fmi2Component,
+    function: &str,
+    which: Function,
+) -> fmi2Status {
+    unsafe { with_instance::<M>(c, function, which, |_| Status::Ok) }
+}
+
+/// `fmi2NewDiscreteStates` (ME): no discrete states, no time events.
+///
+/// # Safety
+/// FMI 2.0 argument contract.
+pub unsafe fn new_discrete_states<M: Model>(
+    c: fmi2Component,
+    info: *mut fmi2EventInfo,
+) -> fmi2Status {
+    let f = "fmi2NewDiscreteStates";
+    unsafe {
+        with_instance::<M>(c, f, Function::NewDiscreteStates, |inst| {
+            if info.is_null() {
+                return null_argument(inst, f, "fmi2eventInfo");
+            }
+            *info = fmi2EventInfo::default();
+            Status::Ok
+        })
+    }
+}
+
+/// `fmi2CompletedIntegratorStep` (ME): never asks for an event or termination.
+///
+/// # Safety
+/// FMI 2.0 argument contract.
+pub unsafe fn completed_integrator_step<M: Model>(
+    c: fmi2Component,
+    _no_set_prior: fmi2Boolean,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate_simulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    let f = "fmi2CompletedIntegratorStep";
+    unsafe {
+        with_instance::<M>(c, f, Function::CompletedIntegratorStep, |inst| {
+            if enter_event_mode.is_null() {
+                return null_argument(inst, f, "enterEventMode");
+            }
+            if terminate_simulation.is_null() {
+                return null_argument(inst, f, "terminateSimulation");
+            }
+            *enter_event_mode = 0;
+            *terminate_simulation = 0;
+            Status::Ok
+        })
+    }
+}
+
+/// `fmi2SetTime` (ME).
+///
+/// # Safety
+/// FMI 2.0 argument contract.
+pub unsafe fn set_time<M: Model>(c: fmi2Component, t: fmi2Real) -> fmi2Status {
+    unsafe { with_instance::<M>(c, "fmi2SetTime", Function::SetTime, |inst| inst.set_time(t)) }
+}
+
+/// `fmi2SetContinuousStates` (ME).
+///
+/// # Safety
+/// FMI 2.0 argument contract.
+pub unsafe fn set_continuous_states<M: Model>(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    let f = "fmi2SetContinuousStates";
+    unsafe {
+        with_instance::<M>(c, f, Function::SetContinuousStates, |inst| {
+            let Some(x) = slice(x, nx) else {
+                return null_argument(inst, f, "x");
+            };
+            inst.set_continuous_states(x)
+        })
+    }
+}
+
+/// The ME functions that fill an array of `nx` (or `ni`) Reals.
+#[derive(Clone, Copy, Debug)]
+pub enum StateArray {
+    /// `fmi2GetDerivatives`.
+    Derivatives,
+    /// `fmi2GetContinuousStates`.
+    States,
+    /// `fmi2GetNominalsOfContinuousStates`.
+    Nominals,
+    /// `fmi2GetEventIndicators`.
+    EventIndicators,
+}
+
+/// `fmi2GetDerivatives`, `fmi2GetContinuousStates`, `fmi2GetNominalsOfContinuousStates`,
+/// `fmi2GetEventIndicators` (ME).
+///
+/// # Safety
+/// FMI 2.0 argument contract.
+pub unsafe fn get_state_array<M: Model>(
+    c: fmi2Component,
+    which: StateArray,
+    out: *mut fmi2Real,
+    n: usize,
+) -> fmi2Status {
+    let (f, function) = match which {
+        StateArray::Derivatives => ("fmi2GetDerivatives", Function::GetDerivatives),
+        StateArray::States => ("fmi2GetContinuousStates", Function::GetContinuousStates),
+        StateArray::Nominals => (
+            "fmi2GetNominalsOfContinuousStates",
+            Function::GetNominalsOfContinuousStates,
+        ),
+        StateArray::EventIndicators => ("fmi2GetEventIndicators", Function::GetEventIndicators),
+    };
+    unsafe {
+        with_instance::<M>(c, f, function, |inst| {
+            let Some(out) = slice_mut(out, n) else {
+                return null_argument(inst, f, "the array");
+            };
+            match which {
+                StateArray::Derivatives => inst.get_derivatives(out),
+                StateArray::States => inst.get_continuous_states(out),
+                StateArray::Nominals => inst.get_nominals(out),
+                StateArray::EventIndicators => inst.get_event_indicators(out.len()),
+            }
         })
     }
 }
@@ -866,7 +1072,7 @@ pub unsafe fn do_step<M: Model>(
     _no_set_prior: fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        with_instance::<M>(c, "fmi2DoStep", mask::DO_STEP, |inst| {
+        with_instance::<M>(c, "fmi2DoStep", Function::DoStep, |inst| {
             inst.do_step(current_time, step)
         })
     }
@@ -899,31 +1105,69 @@ pub unsafe fn get_status<M: Model>(
     query: StatusQuery,
 ) -> fmi2Status {
     unsafe {
-        with_instance::<M>(c, function, mask::GET_STATUS, |inst| match (query, kind) {
-            (StatusQuery::Real(p), FMI2_LAST_SUCCESSFUL_TIME) if !p.is_null() => {
-                *p = inst.time();
-                Status::Ok
-            }
-            (StatusQuery::Boolean(p), FMI2_TERMINATED) if !p.is_null() => {
-                *p = 0;
-                Status::Ok
-            }
-            (StatusQuery::Status(p), FMI2_DO_STEP_STATUS) if !p.is_null() => {
-                *p = FMI2_OK;
-                Status::Ok
-            }
-            _ => inst.log.warning(
-                Status::Discard,
-                &format!(
-                    "{function}: status kind {kind} is not available (steps complete \
+        with_instance::<M>(c, function, Function::GetStatus, |inst| {
+            match (query, kind) {
+                (StatusQuery::Real(p), FMI2_LAST_SUCCESSFUL_TIME) if !p.is_null() => {
+                    *p = inst.time();
+                    Status::Ok
+                }
+                (StatusQuery::Boolean(p), FMI2_TERMINATED) if !p.is_null() => {
+                    *p = 0;
+                    Status::Ok
+                }
+                (StatusQuery::Status(p), FMI2_DO_STEP_STATUS) if !p.is_null() => {
+                    *p = FMI2_OK;
+                    Status::Ok
+                }
+                _ => inst.log.warning(
+                    Status::Discard,
+                    &format!(
+                        "{function}: status kind {kind} is not available (steps complete \
                          synchronously; NULL pointers are not written)"
+                    ),
                 ),
-            ),
+            }
         })
     }
 }
 
-/// Exports the 34 FMI 2.0 Co-Simulation functions for a model type, plus
+/// Defines one exported C function per line: `name(arg: type, ...) -> ret = body;`, where
+/// `body` is a call of this module's generic implementation for the model type `M`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi2_symbols {
+    ($( $name:ident ( $($arg:ident : $ty:ty),* ) -> $ret:ty = $body:expr; )*) => {
+        $(
+            #[no_mangle]
+            #[allow(clippy::missing_safety_doc)]
+            pub unsafe extern "C" fn $name($($arg: $ty),*) -> $ret {
+                #[allow(unused_unsafe)]
+                unsafe { $body }
+            }
+        )*
+    };
+}
+
+/// The typed getter and setter families, one line per FMI type:
+/// `(get symbol, set symbol, C type, get implementation, set implementation)`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi2_typed_symbols {
+    ($( ($get:ident, $set:ident, $t:ty, $get_impl:ident, $set_impl:ident) )*) => {
+        $crate::fmi2_symbols! {
+            $(
+                $get(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut $t)
+                    -> fmi2Status = x::$get_impl::<M>(c, vr, n, v);
+                $set(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const $t)
+                    -> fmi2Status = x::$set_impl::<M>(c, vr, n, v);
+            )*
+        }
+    };
+}
+
+/// Exports the FMI 2.0 functions for a model type (the 34 common and Co-Simulation
+/// functions, and the 18 Model Exchange ones: one binary serves both interfaces; a model
+/// without [`crate::Capabilities::model_exchange`] refuses `fmi2Instantiate` as ME), plus
 /// `pub fn description()` returning its [`crate::Description`].
 ///
 /// Use once per FMU crate: `seatvib_fmi2::export_fmu!(MyModel);`
@@ -945,7 +1189,9 @@ macro_rules! export_fmu {
             use std::os::raw::c_char;
             use $crate::export as x;
             use $crate::ffi::*;
+            use $crate::machine::Function as Fun;
             type M = $model;
+            const CAPS: $crate::Capabilities = <M as $crate::Model>::CAPABILITIES;
 
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
@@ -955,302 +1201,51 @@ macro_rules! export_fmu {
             pub extern "C" fn fmi2GetVersion() -> *const c_char {
                 x::get_version()
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: fmi2Component,
-                on: fmi2Boolean,
-                n: usize,
-                cats: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe { x::set_debug_logging::<M>(c, on, n, cats) }
+
+            $crate::fmi2_typed_symbols! {
+                (fmi2GetReal, fmi2SetReal, fmi2Real, get_real, set_real)
+                (fmi2GetInteger, fmi2SetInteger, fmi2Integer, get_integer, set_integer)
+                (fmi2GetBoolean, fmi2SetBoolean, fmi2Boolean, get_boolean, set_boolean)
+                (fmi2GetString, fmi2SetString, fmi2String, get_string, set_string)
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Instantiate(
-                name: fmi2String,
-                kind: fmi2Type,
-                guid: fmi2String,
-                resources: fmi2String,
-                functions: *const fmi2CallbackFunctions,
-                visible: fmi2Boolean,
-                logging_on: fmi2Boolean,
-            ) -> fmi2Component {
-                unsafe {
-                    x::instantiate::<M>(
-                        &SHARED_TABLE,
-                        name,
-                        kind,
-                        guid,
-                        resources,
-                        functions,
-                        visible,
-                        logging_on,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { x::free_instance::<M>(c) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: fmi2Component,
-                tol_defined: fmi2Boolean,
-                tol: fmi2Real,
-                start: fmi2Real,
-                stop_defined: fmi2Boolean,
-                stop: fmi2Real,
-            ) -> fmi2Status {
-                unsafe { x::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { x::enter_initialization_mode::<M>(c) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { x::exit_initialization_mode::<M>(c) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { x::terminate::<M>(c) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { x::reset::<M>(c) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { x::get_real::<M>(c, vr, n, v) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { x::get_integer::<M>(c, vr, n, v) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { x::get_boolean::<M>(c, vr, n, v) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2String,
-            ) -> fmi2Status {
-                unsafe { x::get_string::<M>(c, vr, n, v) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe { x::set_real::<M>(c, vr, n, v) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { x::set_integer::<M>(c, vr, n, v) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { x::set_boolean::<M>(c, vr, n, v) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe { x::set_string::<M>(c, vr, n, v) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(
-                c: fmi2Component,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { x::get_fmu_state::<M>(c, s) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { x::set_fmu_state::<M>(c, s) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(
-                c: fmi2Component,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { x::free_fmu_state::<M>(c, s) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-                size: *mut usize,
-            ) -> fmi2Status {
-                unsafe { x::serialized_fmu_state_size::<M>(c, s, size) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-                bytes: *mut fmi2Byte,
-                size: usize,
-            ) -> fmi2Status {
-                unsafe { x::serialize_fmu_state::<M>(c, s, bytes, size) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component,
-                bytes: *const fmi2Byte,
-                size: usize,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { x::de_serialize_fmu_state::<M>(c, bytes, size, s) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                _unknown: *const fmi2ValueReference,
-                _n_unknown: usize,
-                _known: *const fmi2ValueReference,
-                _n_known: usize,
-                _dv_known: *const fmi2Real,
-                _dv_unknown: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    x::unsupported::<M>(
-                        c,
-                        "fmi2GetDirectionalDerivative",
-                        "providesDirectionalDerivative is false",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _v: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    x::unsupported::<M>(
-                        c,
-                        "fmi2SetRealInputDerivatives",
-                        "canInterpolateInputs is false",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _v: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    x::unsupported::<M>(
-                        c,
-                        "fmi2GetRealOutputDerivatives",
-                        "maxOutputDerivativeOrder is 0",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(
-                c: fmi2Component,
-                t: fmi2Real,
-                h: fmi2Real,
-                no_prior: fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { x::do_step::<M>(c, t, h, no_prior) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe {
-                    x::unsupported::<M>(
-                        c,
-                        "fmi2CancelStep",
-                        "steps complete synchronously; there is nothing to cancel",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                v: *mut fmi2Status,
-            ) -> fmi2Status {
-                unsafe { x::get_status::<M>(c, "fmi2GetStatus", kind, x::StatusQuery::Status(v)) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { x::get_status::<M>(c, "fmi2GetRealStatus", kind, x::StatusQuery::Real(v)) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                v: *mut fmi2Integer,
-            ) -> fmi2Status {
-                unsafe {
-                    x::get_status::<M>(c, "fmi2GetIntegerStatus", kind, x::StatusQuery::Integer(v))
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                v: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe {
-                    x::get_status::<M>(c, "fmi2GetBooleanStatus", kind, x::StatusQuery::Boolean(v))
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component,
-                kind: fmi2StatusKind,
-                v: *mut fmi2String,
-            ) -> fmi2Status {
-                unsafe {
-                    x::get_status::<M>(c, "fmi2GetStringStatus", kind, x::StatusQuery::String(v))
-                }
+
+            $crate::fmi2_symbols! {
+                fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status = x::set_debug_logging::<M>(c, on, n, cats);
+                fmi2Instantiate(name: fmi2String, kind: fmi2Type, guid: fmi2String, resources: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging_on: fmi2Boolean) -> fmi2Component = x::instantiate::<M>(&SHARED_TABLE, name, kind, guid, resources, functions, visible, logging_on);
+                fmi2FreeInstance(c: fmi2Component) -> () = x::free_instance::<M>(c);
+                fmi2SetupExperiment(c: fmi2Component, tol_defined: fmi2Boolean, tol: fmi2Real, start: fmi2Real, stop_defined: fmi2Boolean, stop: fmi2Real) -> fmi2Status = x::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop);
+                fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status = x::enter_initialization_mode::<M>(c);
+                fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status = x::exit_initialization_mode::<M>(c);
+                fmi2Terminate(c: fmi2Component) -> fmi2Status = x::terminate::<M>(c);
+                fmi2Reset(c: fmi2Component) -> fmi2Status = x::reset::<M>(c);
+                fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status = x::get_fmu_state::<M>(c, s);
+                fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status = x::set_fmu_state::<M>(c, s);
+                fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status = x::free_fmu_state::<M>(c, s);
+                fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status = x::serialized_fmu_state_size::<M>(c, s, size);
+                fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status = x::serialize_fmu_state::<M>(c, s, bytes, size);
+                fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> fmi2Status = x::de_serialize_fmu_state::<M>(c, bytes, size, s);
+                fmi2GetDirectionalDerivative(c: fmi2Component, unknown: *const fmi2ValueReference, n_unknown: usize, known: *const fmi2ValueReference, n_known: usize, dv_known: *const fmi2Real, dv_unknown: *mut fmi2Real) -> fmi2Status = x::get_directional_derivative::<M>(c, unknown, n_unknown, known, n_known, dv_known, dv_unknown);
+                // Co-Simulation.
+                fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _v: *const fmi2Real) -> fmi2Status = x::unsupported::<M>(c, "fmi2SetRealInputDerivatives", Fun::SetRealInputDerivatives, if CAPS.can_interpolate_inputs { "internal error" } else { "canInterpolateInputs is false" });
+                fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _v: *mut fmi2Real) -> fmi2Status = x::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", Fun::GetRealOutputDerivatives, if CAPS.max_output_derivative_order == 0 { "maxOutputDerivativeOrder is 0" } else { "internal error" });
+                fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean) -> fmi2Status = x::do_step::<M>(c, t, h, no_prior);
+                fmi2CancelStep(c: fmi2Component) -> fmi2Status = x::unsupported::<M>(c, "fmi2CancelStep", Fun::CancelStep, if CAPS.can_cancel_step { "internal error" } else { "steps complete synchronously; there is nothing to cancel" });
+                fmi2GetStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Status) -> fmi2Status = x::get_status::<M>(c, "fmi2GetStatus", kind, x::StatusQuery::Status(v));
+                fmi2GetRealStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status = x::get_status::<M>(c, "fmi2GetRealStatus", kind, x::StatusQuery::Real(v));
+                fmi2GetIntegerStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Integer) -> fmi2Status = x::get_status::<M>(c, "fmi2GetIntegerStatus", kind, x::StatusQuery::Integer(v));
+                fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status = x::get_status::<M>(c, "fmi2GetBooleanStatus", kind, x::StatusQuery::Boolean(v));
+                fmi2GetStringStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2String) -> fmi2Status = x::get_status::<M>(c, "fmi2GetStringStatus", kind, x::StatusQuery::String(v));
+                // Model Exchange.
+                fmi2EnterEventMode(c: fmi2Component) -> fmi2Status = x::enter_mode::<M>(c, "fmi2EnterEventMode", Fun::EnterEventMode);
+                fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status = x::new_discrete_states::<M>(c, info);
+                fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status = x::enter_mode::<M>(c, "fmi2EnterContinuousTimeMode", Fun::EnterContinuousTimeMode);
+                fmi2CompletedIntegratorStep(c: fmi2Component, no_prior: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean) -> fmi2Status = x::completed_integrator_step::<M>(c, no_prior, enter_event_mode, terminate);
+                fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status = x::set_time::<M>(c, t);
+                fmi2SetContinuousStates(c: fmi2Component, xs: *const fmi2Real, nx: usize) -> fmi2Status = x::set_continuous_states::<M>(c, xs, nx);
+                fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status = x::get_state_array::<M>(c, x::StateArray::Derivatives, dx, nx);
+                fmi2GetEventIndicators(c: fmi2Component, z: *mut fmi2Real, ni: usize) -> fmi2Status = x::get_state_array::<M>(c, x::StateArray::EventIndicators, z, ni);
+                fmi2GetContinuousStates(c: fmi2Component, xs: *mut fmi2Real, nx: usize) -> fmi2Status = x::get_state_array::<M>(c, x::StateArray::States, xs, nx);
+                fmi2GetNominalsOfContinuousStates(c: fmi2Component, xn: *mut fmi2Real, nx: usize) -> fmi2Status = x::get_state_array::<M>(c, x::StateArray::Nominals, xn, nx);
             }
         }
     };

@@ -88,3 +88,21 @@ pub struct fmi2CallbackFunctions {
     /// Passed back to the logger.
     pub component_environment: fmi2ComponentEnvironment,
 }
+
+/// `fmi2EventInfo` (Model Exchange, `fmi2NewDiscreteStates`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct fmi2EventInfo {
+    /// Another `fmi2NewDiscreteStates` call is needed.
+    pub new_discrete_states_needed: fmi2Boolean,
+    /// The FMU requests the end of the simulation.
+    pub terminate_simulation: fmi2Boolean,
+    /// The nominals of the continuous states changed.
+    pub nominals_of_continuous_states_changed: fmi2Boolean,
+    /// The continuous states changed at the event.
+    pub values_of_continuous_states_changed: fmi2Boolean,
+    /// `next_event_time` holds a time event.
+    pub next_event_time_defined: fmi2Boolean,
+    /// The next time event.
+    pub next_event_time: fmi2Real,
+}

@@ -9,7 +9,7 @@ use std::ffi::CString;
 use std::sync::{Arc, Mutex, PoisonError, Weak};
 
 use crate::ffi::{self, fmi2CallbackLogger, fmi2ComponentEnvironment};
-use crate::model::Model;
+use crate::model::{Known, Model, Unknown};
 use crate::vars::{Causality, Initial, VarType, Variability, Variable};
 
 /// Result of an FMI call.
@@ -40,84 +40,7 @@ impl Status {
     }
 }
 
-/// The states of the FMI 2.0 Co-Simulation state machine (bit flags, for the masks below).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u8)]
-pub enum State {
-    /// After `fmi2Instantiate` or `fmi2Reset`.
-    Instantiated = 1,
-    /// Between `fmi2EnterInitializationMode` and `fmi2ExitInitializationMode`.
-    InitializationMode = 2,
-    /// Ready for `fmi2DoStep`.
-    StepComplete = 4,
-    /// After `fmi2Terminate`.
-    Terminated = 8,
-    /// A step failed; only getters, state restore, reset and free are allowed.
-    Error = 16,
-    /// A panic was caught; only `fmi2FreeInstance` is allowed.
-    Fatal = 32,
-}
-
-impl State {
-    fn name(self) -> &'static str {
-        match self {
-            State::Instantiated => "Instantiated",
-            State::InitializationMode => "InitializationMode",
-            State::StepComplete => "StepComplete",
-            State::Terminated => "Terminated",
-            State::Error => "Error",
-            State::Fatal => "Fatal",
-        }
-    }
-
-    /// Decodes a state saved in serialized FMU state bytes.
-    pub(crate) fn from_u8(v: u8) -> Option<State> {
-        [
-            State::Instantiated,
-            State::InitializationMode,
-            State::StepComplete,
-            State::Terminated,
-            State::Error,
-        ]
-        .into_iter()
-        .find(|s| *s as u8 == v)
-    }
-}
-
-const INSTANTIATED: u8 = State::Instantiated as u8;
-const INIT: u8 = State::InitializationMode as u8;
-const STEP: u8 = State::StepComplete as u8;
-const TERMINATED: u8 = State::Terminated as u8;
-const ERROR: u8 = State::Error as u8;
-
-/// The states in which each FMI function may be called (FMI 2.0 CS state machine).
-pub mod mask {
-    use super::*;
-    /// `fmi2SetDebugLogging`.
-    pub const SET_DEBUG_LOGGING: u8 = INSTANTIATED | INIT | STEP | TERMINATED | ERROR;
-    /// `fmi2SetupExperiment`.
-    pub const SETUP_EXPERIMENT: u8 = INSTANTIATED;
-    /// `fmi2EnterInitializationMode`.
-    pub const ENTER_INITIALIZATION_MODE: u8 = INSTANTIATED;
-    /// `fmi2ExitInitializationMode`.
-    pub const EXIT_INITIALIZATION_MODE: u8 = INIT;
-    /// `fmi2Terminate`.
-    pub const TERMINATE: u8 = STEP;
-    /// `fmi2Reset`.
-    pub const RESET: u8 = INSTANTIATED | INIT | STEP | TERMINATED | ERROR;
-    /// `fmi2Get{Real,Integer,Boolean,String}`.
-    pub const GET: u8 = INIT | STEP | TERMINATED | ERROR;
-    /// `fmi2Set{Real,Integer,Boolean,String}`.
-    pub const SET: u8 = INSTANTIATED | INIT | STEP;
-    /// `fmi2GetFMUstate`, `fmi2SetFMUstate`, serialisation.
-    pub const FMU_STATE: u8 = INSTANTIATED | INIT | STEP | TERMINATED | ERROR;
-    /// `fmi2DoStep`.
-    pub const DO_STEP: u8 = STEP;
-    /// `fmi2Get*Status`.
-    pub const GET_STATUS: u8 = STEP | TERMINATED;
-    /// Functions this FMU does not support but which may be called in any live state.
-    pub const ANY: u8 = INSTANTIATED | INIT | STEP | TERMINATED | ERROR;
-}
+pub use crate::machine::{Function, Interface, State};
 
 /// The log categories (declared in modelDescription.xml under `<LogCategories>`).
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -236,6 +159,7 @@ pub(crate) fn to_cstring(s: &str) -> CString {
 #[derive(Clone)]
 pub struct Snapshot<M: Model> {
     pub(crate) guid_hash: u64,
+    pub(crate) interface: Interface,
     pub(crate) state: State,
     pub(crate) time: f64,
     pub(crate) start_time: f64,
@@ -266,6 +190,12 @@ pub struct Table<M: Model> {
     /// The Real outputs among them: checked after every step (calculated parameters only
     /// change at initialisation).
     checked_after_step: Vec<usize>,
+    /// ME: number of continuous states.
+    pub(crate) n_states: usize,
+    /// Per value reference: the index of the continuous state it is, if any.
+    state_index: Vec<Option<usize>>,
+    /// Per value reference: the index of the state whose derivative it is, if any.
+    derivative_index: Vec<Option<usize>>,
 }
 
 impl<M: Model> Table<M> {
@@ -283,7 +213,17 @@ impl<M: Model> Table<M> {
         };
         let checked_after_step = real_with(&[Causality::Output]);
         let checked_finite = real_with(&[Causality::Output, Causality::CalculatedParameter]);
+        let index_of = |list: &[usize]| -> Vec<Option<usize>> {
+            (0..description.variables.len())
+                .map(|vr| list.iter().position(|&s| s == vr))
+                .collect()
+        };
+        let state_index = index_of(&description.states);
+        let derivative_index = index_of(&description.derivatives);
         Table {
+            n_states: description.states.len(),
+            state_index,
+            derivative_index,
             slot,
             guid_hash: crate::vars::fnv1a64(crate::vars::FNV_OFFSET, description.guid.as_bytes()),
             guid: description.guid,
@@ -426,6 +366,8 @@ pub struct Instance<M: Model> {
     outputs_stale: bool,
     /// Parameters changed since the model was last built (before the end of initialisation).
     model_stale: bool,
+    /// The interface the instance was instantiated for (fixed for its life).
+    pub(crate) interface: Interface,
     pub(crate) state: State,
     pub(crate) time: f64,
     pub(crate) start_time: f64,
@@ -438,8 +380,9 @@ pub struct Instance<M: Model> {
 
 impl<M: Model> Instance<M> {
     /// A new instance with the start values of the model's shared table.
-    pub fn new(log: Logger, name: &str, table: Arc<Table<M>>) -> Self {
+    pub fn new(log: Logger, name: &str, table: Arc<Table<M>>, interface: Interface) -> Self {
         Instance {
+            interface,
             log,
             name: name.to_owned(),
             values: table.start_values.clone(),
@@ -460,25 +403,46 @@ impl<M: Model> Instance<M> {
         self.state
     }
 
+    /// The interface the instance was instantiated for.
+    pub fn interface(&self) -> Interface {
+        self.interface
+    }
+
+    /// Moves to the state after a successful call of `function` ([`crate::machine::next`]).
+    #[inline]
+    pub fn advance(&mut self, function: Function) {
+        self.state = crate::machine::next(self.interface, self.state, function);
+    }
+
     /// The current communication time.
     pub fn time(&self) -> f64 {
         self.time
     }
 
-    /// Checks that `function` may be called now; logs "illegal call sequence" if not.
+    /// Checks that `function` (called as `name`) may be called now, by the table of
+    /// [`crate::machine::allowed`]; logs "illegal call sequence" if not.
     #[inline]
-    pub fn allowed(&self, function: &str, mask: u8) -> Result<(), Status> {
-        if self.state as u8 & mask != 0 {
+    pub fn allowed(&self, name: &str, function: Function) -> Result<(), Status> {
+        let mask = crate::machine::allowed(self.interface, function);
+        if self.state.bit() & mask != 0 {
             Ok(())
         } else {
-            Err(self.refuse_sequence(function))
+            Err(self.refuse_sequence(name, mask))
         }
     }
 
     #[cold]
     #[inline(never)]
-    fn refuse_sequence(&self, function: &str) -> Status {
-        if self.state == State::Fatal {
+    fn refuse_sequence(&self, function: &str, mask: u32) -> Status {
+        if mask == 0 {
+            self.log.error(&format!(
+                "{function}: not a function of {}: the instance '{}' was instantiated as {} \
+                 (fmuType in fmi2Instantiate)",
+                self.interface.name(),
+                self.name,
+                self.interface.name()
+            ))
+        } else if self.state == State::Fatal {
             self.log.error(&format!(
                 "{function}: illegal call sequence: the instance '{}' had a fatal error; only \
                  fmi2FreeInstance is allowed",
@@ -544,7 +508,6 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2EnterInitializationMode`.
     pub fn enter_initialization_mode(&mut self) -> Status {
-        self.state = State::InitializationMode;
         self.log.event("entered initialization mode");
         Status::Ok
     }
@@ -606,17 +569,19 @@ impl<M: Model> Instance<M> {
             return status;
         }
         self.refresh_outputs();
-        self.state = State::StepComplete;
         self.log.event(&format!(
-            "initialization done at t = {}; stepping",
-            self.time
+            "initialization done at t = {}; {}",
+            self.time,
+            match self.interface {
+                Interface::CoSimulation => "stepping",
+                Interface::ModelExchange => "in event mode",
+            }
         ));
         Status::Ok
     }
 
     /// `fmi2Terminate`.
     pub fn terminate(&mut self) -> Status {
-        self.state = State::Terminated;
         self.log.event("terminated");
         Status::Ok
     }
@@ -627,7 +592,6 @@ impl<M: Model> Instance<M> {
         self.model = None;
         self.model_stale = true;
         self.outputs_stale = true;
-        self.state = State::Instantiated;
         self.time = 0.0;
         self.start_time = 0.0;
         self.stop_time = None;
@@ -796,7 +760,7 @@ impl<M: Model> Instance<M> {
             if self.values[index] != value {
                 self.values[index] = value;
                 if self.table.vars[index].causality == Causality::Parameter
-                    && self.state != State::StepComplete
+                    && matches!(self.state, State::Instantiated | State::InitializationMode)
                 {
                     self.model_stale = true;
                 }
@@ -871,6 +835,7 @@ impl<M: Model> Instance<M> {
         self.refresh_outputs();
         Snapshot {
             guid_hash: self.table.guid_hash,
+            interface: self.interface,
             state: self.state,
             time: self.time,
             start_time: self.start_time,
@@ -885,6 +850,7 @@ impl<M: Model> Instance<M> {
     pub fn snapshot_into(&mut self, into: &mut Snapshot<M>) {
         self.refresh_outputs();
         into.guid_hash = self.table.guid_hash;
+        into.interface = self.interface;
         into.state = self.state;
         into.time = self.time;
         into.start_time = self.start_time;
@@ -901,6 +867,14 @@ impl<M: Model> Instance<M> {
             return self
                 .log
                 .error("fmi2SetFMUstate: the FMU state belongs to another FMU; nothing restored");
+        }
+        if snapshot.interface != self.interface {
+            return self.log.error(&format!(
+                "fmi2SetFMUstate: the FMU state was saved by a {} instance, this one is {}; \
+                 nothing restored",
+                snapshot.interface.name(),
+                self.interface.name()
+            ));
         }
         self.state = snapshot.state;
         self.time = snapshot.time;
@@ -924,6 +898,236 @@ impl<M: Model> Instance<M> {
         let mut model = M::initialize(&self.table.refs, &mut scratch)?;
         model.load_state(model_bytes)?;
         Ok(model)
+    }
+}
+
+/// Model Exchange and directional derivatives.
+impl<M: Model> Instance<M> {
+    fn model_or_error(&self, function: &str) -> Result<&M, Status> {
+        self.model.as_ref().ok_or_else(|| {
+            self.log.error(&format!(
+                "{function}: the model was not built (internal error)"
+            ))
+        })
+    }
+
+    fn check_n_states(&self, function: &str, n: usize) -> Result<(), Status> {
+        if n == self.table.n_states {
+            Ok(())
+        } else {
+            Err(self.log.error(&format!(
+                "{function}: nx is {n}, this FMU has {} continuous states",
+                self.table.n_states
+            )))
+        }
+    }
+
+    /// `fmi2SetTime`.
+    pub fn set_time(&mut self, t: f64) -> Status {
+        if !t.is_finite() {
+            return self.log.error(&format!(
+                "fmi2SetTime: time must be finite, got {t}; nothing was set"
+            ));
+        }
+        if t != self.time {
+            self.time = t;
+            self.outputs_stale = true;
+        }
+        Status::Ok
+    }
+
+    /// `fmi2SetContinuousStates`: all or nothing.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
+        let f = "fmi2SetContinuousStates";
+        if let Err(status) = self.check_n_states(f, x.len()) {
+            return status;
+        }
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return self.log.error(&format!(
+                "{f}: refused {} for state {i} ('{}'): states must be finite; nothing was set",
+                x[i],
+                self.table.vars[self.state_vr(i)].name
+            ));
+        }
+        let Some(model) = self.model.as_mut() else {
+            return self
+                .log
+                .error(&format!("{f}: the model was not built (internal error)"));
+        };
+        model.set_continuous_states(x);
+        self.outputs_stale = true;
+        Status::Ok
+    }
+
+    fn state_vr(&self, i: usize) -> usize {
+        self.table
+            .state_index
+            .iter()
+            .position(|&s| s == Some(i))
+            .unwrap_or(0)
+    }
+
+    /// `fmi2GetContinuousStates` (in initialization mode the model is built first).
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Status {
+        let f = "fmi2GetContinuousStates";
+        if let Err(status) = self.check_n_states(f, x.len()) {
+            return status;
+        }
+        if let Err(status) = self.ensure_model(f) {
+            return status;
+        }
+        match self.model_or_error(f) {
+            Ok(model) => {
+                model.continuous_states(x);
+                Status::Ok
+            }
+            Err(status) => status,
+        }
+    }
+
+    /// `fmi2GetDerivatives`: the derivatives at the current time, states and inputs. Does not
+    /// allocate.
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Status {
+        let f = "fmi2GetDerivatives";
+        if let Err(status) = self.check_n_states(f, dx.len()) {
+            return status;
+        }
+        let Some(model) = self.model.as_ref() else {
+            return self
+                .log
+                .error(&format!("{f}: the model was not built (internal error)"));
+        };
+        model.derivatives(&self.table.refs, &self.values, self.time, dx);
+        // `v * 0` is 0 for a finite `v` and NaN otherwise: one branch-free pass decides.
+        if dx.iter().fold(0.0, |acc, &v| acc + v * 0.0) == 0.0 {
+            return Status::Ok;
+        }
+        self.state = State::Error;
+        self.log.error(&format!(
+            "{f}: the derivatives at t = {} are not finite (states or inputs far outside the \
+             model's range?); the instance is in the Error state",
+            self.time
+        ))
+    }
+
+    /// `fmi2GetNominalsOfContinuousStates`: 1 for every state (the states are perturbations
+    /// from equilibrium of order one in SI units).
+    pub fn get_nominals(&self, x: &mut [f64]) -> Status {
+        if let Err(status) = self.check_n_states("fmi2GetNominalsOfContinuousStates", x.len()) {
+            return status;
+        }
+        x.fill(1.0);
+        Status::Ok
+    }
+
+    /// `fmi2GetEventIndicators`: this layer's models have none.
+    pub fn get_event_indicators(&self, n: usize) -> Status {
+        if n == 0 {
+            Status::Ok
+        } else {
+            self.log.error(&format!(
+                "fmi2GetEventIndicators: ni is {n}, this FMU has 0 event indicators \
+                 (numberOfEventIndicators)"
+            ))
+        }
+    }
+
+    /// `fmi2GetDirectionalDerivative`: `dv_unknown = J dv_known` with the exact partials of
+    /// [`Model::partial`]. Unknowns: outputs and (ME) state derivatives; knowns: inputs and
+    /// (ME) continuous states. Anything else is refused with the offending reference.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Status {
+        let f = "fmi2GetDirectionalDerivative";
+        let me = self.interface == Interface::ModelExchange;
+        let mut known_kinds = [Known::Input(0); 64];
+        if knowns.len() > known_kinds.len() {
+            return self.log.error(&format!(
+                "{f}: {} knowns; at most {} per call (call again for the rest)",
+                knowns.len(),
+                known_kinds.len()
+            ));
+        }
+        for (slot, &vr) in known_kinds.iter_mut().zip(knowns) {
+            let vr = vr as usize;
+            let Some(var) = self.table.vars.get(vr) else {
+                return self
+                    .log
+                    .error(&format!("{f}: unknown value reference {vr} in vKnown_ref"));
+            };
+            *slot = match (self.table.state_index[vr], var.causality) {
+                (Some(i), _) if me => Known::State(i),
+                (_, Causality::Input) if var.var_type == VarType::Real => Known::Input(vr),
+                _ => {
+                    return self.log.error(&format!(
+                        "{f}: '{}' (vKnown_ref {vr}) is not a known: the knowns are the Real \
+                         inputs{}",
+                        var.name,
+                        if me {
+                            " and the continuous states"
+                        } else {
+                            " (CoSimulation)"
+                        }
+                    ))
+                }
+            };
+        }
+        if let Some(i) = dv_known.iter().position(|v| !v.is_finite()) {
+            return self.log.error(&format!(
+                "{f}: dvKnown[{i}] is {}; must be finite",
+                dv_known[i]
+            ));
+        }
+        for &vr in unknowns {
+            let vr = vr as usize;
+            let ok = self.table.vars.get(vr).is_some_and(|v| {
+                v.var_type == VarType::Real
+                    && (v.causality == Causality::Output
+                        || (me && self.table.derivative_index[vr].is_some()))
+            });
+            if !ok {
+                let name = self
+                    .table
+                    .vars
+                    .get(vr)
+                    .map_or("?".into(), |v| v.name.to_string());
+                return self.log.error(&format!(
+                    "{f}: '{name}' (vUnknown_ref {vr}) is not an unknown of ModelStructure: the \
+                     unknowns are the Real outputs{}",
+                    if me { " and the state derivatives" } else { "" }
+                ));
+            }
+        }
+        if self.state == State::InitializationMode {
+            if let Err(status) = self.ensure_model(f) {
+                return status;
+            }
+        }
+        let Some(model) = self.model.as_ref() else {
+            return self
+                .log
+                .error(&format!("{f}: the model was not built (internal error)"));
+        };
+        let refs = &self.table.refs;
+        for (out, &vr) in dv_unknown.iter_mut().zip(unknowns) {
+            let vr = vr as usize;
+            let unknown = match self.table.derivative_index[vr] {
+                Some(i) if me => Unknown::Derivative(i),
+                _ => Unknown::Output(vr),
+            };
+            let mut sum = 0.0;
+            for (&known, &dv) in known_kinds.iter().zip(dv_known) {
+                if let Some(p) = model.partial(refs, unknown, known) {
+                    sum += p * dv;
+                }
+            }
+            *out = sum;
+        }
+        Status::Ok
     }
 }
 

@@ -19,12 +19,16 @@ pub mod model;
 pub mod units;
 pub mod vars;
 
-pub use model::{describe, describe_with_vars, DefaultExperiment, Description, Model, ModelInfo};
+pub use model::{
+    describe, describe_with_vars, Capabilities, DefaultExperiment, Description, Known, Model,
+    ModelInfo, Unknown,
+};
 pub use vars::{Causality, EnumType, Initial, TableBuilder, VarType, Variability, Variable};
 
 pub mod export;
 pub mod ffi;
 pub mod instance;
+pub mod machine;
 pub mod serial;
 
 pub use instance::{Status, LOG_CATEGORIES};

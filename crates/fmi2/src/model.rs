@@ -39,7 +39,55 @@ pub struct ModelInfo {
     pub enum_types: &'static [&'static EnumType],
 }
 
-/// A co-simulation model exported by [`crate::export_fmu!`].
+/// What a model provides beyond FMI 2.0 Co-Simulation's mandatory functions: declared once,
+/// read by the modelDescription writer (the `<CoSimulation>`/`<ModelExchange>` attributes)
+/// and by the layer (which refuses the functions a model does not provide, with the reason).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Capabilities {
+    /// The FMU also declares `<ModelExchange>` (the model implements the continuous-state
+    /// functions of [`Model`]).
+    pub model_exchange: bool,
+    /// `providesDirectionalDerivative` (the model implements [`Model::partial`]).
+    pub directional_derivatives: bool,
+    /// CS `canInterpolateInputs` (`fmi2SetRealInputDerivatives`).
+    pub can_interpolate_inputs: bool,
+    /// CS `maxOutputDerivativeOrder` (`fmi2GetRealOutputDerivatives`).
+    pub max_output_derivative_order: u32,
+    /// CS `canRunAsynchronuously` / `fmi2CancelStep` (steps complete synchronously here).
+    pub can_cancel_step: bool,
+}
+
+impl Capabilities {
+    /// Co-Simulation only, with nothing optional.
+    pub const CO_SIMULATION: Capabilities = Capabilities {
+        model_exchange: false,
+        directional_derivatives: false,
+        can_interpolate_inputs: false,
+        max_output_derivative_order: 0,
+        can_cancel_step: false,
+    };
+}
+
+/// A known of a directional derivative (FMI 2.0: an input, or in ME a continuous state).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Known {
+    /// The variable with this value reference (an input).
+    Input(usize),
+    /// Continuous state `i` (the order of [`Model::continuous_states`]).
+    State(usize),
+}
+
+/// An unknown of a directional derivative.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unknown {
+    /// The variable with this value reference (an output).
+    Output(usize),
+    /// The derivative of continuous state `i`.
+    Derivative(usize),
+}
+
+/// A model exported by [`crate::export_fmu!`] as Co-Simulation and, if its
+/// [`Capabilities::model_exchange`], Model Exchange.
 ///
 /// `values` is the FMU's value array: `values[vr]` is the current value of the variable with
 /// value reference `vr` (Booleans as 0.0/1.0, Integers and Enumerations as exact integers).
@@ -50,6 +98,20 @@ pub trait Model: Sized + Clone + Send + 'static {
 
     /// Static facts about the model.
     const INFO: ModelInfo;
+
+    /// What the model provides beyond CS's mandatory functions.
+    const CAPABILITIES: Capabilities = Capabilities::CO_SIMULATION;
+
+    /// ME: the value references of the continuous states, in state-vector order (each must
+    /// have a derivative variable, see [`Model::derivative_vars`]). Empty: no states.
+    fn state_vars(_vars: &Self::Vars) -> Vec<usize> {
+        Vec::new()
+    }
+
+    /// ME: the value references of the derivatives of the states of [`Model::state_vars`].
+    fn derivative_vars(_vars: &Self::Vars) -> Vec<usize> {
+        Vec::new()
+    }
 
     /// Declares every variable once; returns their value references.
     fn declare(table: &mut TableBuilder) -> Self::Vars;
@@ -68,6 +130,23 @@ pub trait Model: Sized + Clone + Send + 'static {
     /// once a step size has been seen.
     fn do_step(&mut self, vars: &Self::Vars, values: &mut [f64], h: f64) -> Result<(), String>;
 
+    /// ME: writes the continuous states (the order of [`Model::state_vars`]) into `x`.
+    fn continuous_states(&self, _x: &mut [f64]) {}
+
+    /// ME: replaces the continuous states by `x` (finite, checked by the layer; the layer
+    /// then recomputes the outputs with [`Model::calculate_outputs`]). Must not allocate.
+    fn set_continuous_states(&mut self, _x: &[f64]) {}
+
+    /// ME: the time derivatives of the continuous states at time `t` with the inputs in
+    /// `values`, into `dx`. Must not allocate.
+    fn derivatives(&self, _vars: &Self::Vars, _values: &[f64], _t: f64, _dx: &mut [f64]) {}
+
+    /// The exact partial derivative d unknown / d known at the current point, or `None` when
+    /// the unknown does not depend on the known (as declared in ModelStructure).
+    fn partial(&self, _vars: &Self::Vars, _unknown: Unknown, _known: Known) -> Option<f64> {
+        None
+    }
+
     /// Appends the model's dynamic state (not the value array, which the layer saves) as bytes.
     fn save_state(&self, out: &mut Vec<u8>);
 
@@ -81,6 +160,16 @@ pub trait Model: Sized + Clone + Send + 'static {
 pub struct Description {
     /// Static facts.
     pub info: ModelInfo,
+    /// What the model provides beyond CS's mandatory functions.
+    pub capabilities: Capabilities,
+    /// ME: value references of the continuous states, in state-vector order.
+    pub states: Vec<usize>,
+    /// ME: value references of their derivatives (same order).
+    pub derivatives: Vec<usize>,
+    /// ME: for each variable (by value reference), the states (their value references) it
+    /// depends on directly, from [`Model::partial`] at the start values; empty for CS-only
+    /// models.
+    pub state_dependencies: Vec<Vec<usize>>,
     /// The variable table; a variable's value reference is its index.
     pub variables: Vec<Variable>,
     /// The GUID (`{...}`), derived from the table.
@@ -106,12 +195,53 @@ pub fn describe_with_vars<M: Model>() -> (Description, M::Vars) {
     let vars = M::declare(&mut table);
     let variables = table.finish();
     let guid = crate::vars::guid(M::INFO.model_identifier, M::INFO.version, &variables);
+    let capabilities = M::CAPABILITIES;
+    let (states, derivatives) = if capabilities.model_exchange {
+        (M::state_vars(&vars), M::derivative_vars(&vars))
+    } else {
+        (Vec::new(), Vec::new())
+    };
+    let state_dependencies = state_dependencies::<M>(&vars, &variables, &states, &derivatives);
     let description = Description {
         info: M::INFO,
+        capabilities,
+        states,
+        derivatives,
+        state_dependencies,
         variables,
         guid,
     };
     (description, vars)
+}
+
+/// The direct dependencies of the outputs and derivatives on the continuous states: the
+/// pairs for which [`Model::partial`] of the model built from the start values answers.
+fn state_dependencies<M: Model>(
+    vars: &M::Vars,
+    variables: &[Variable],
+    states: &[usize],
+    derivatives: &[usize],
+) -> Vec<Vec<usize>> {
+    let mut deps = vec![Vec::new(); variables.len()];
+    if states.is_empty() {
+        return deps;
+    }
+    let mut values: Vec<f64> = variables.iter().map(|v| v.start).collect();
+    let Ok(model) = M::initialize(vars, &mut values) else {
+        return deps;
+    };
+    for (vr, v) in variables.iter().enumerate() {
+        let unknown = match derivatives.iter().position(|&d| d == vr) {
+            Some(i) => Unknown::Derivative(i),
+            None if v.causality == crate::vars::Causality::Output => Unknown::Output(vr),
+            None => continue,
+        };
+        deps[vr] = (0..states.len())
+            .filter(|&j| model.partial(vars, unknown, Known::State(j)).is_some())
+            .map(|j| states[j])
+            .collect();
+    }
+    deps
 }
 
 /// Builds the description of model `M` (what the modelDescription writer renders).

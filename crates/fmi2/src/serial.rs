@@ -4,7 +4,8 @@
 //! magic        8 bytes  "SEATVIB\x02"
 //! version      u32      FORMAT_VERSION
 //! guid hash    u64      FNV-1a of the GUID: bytes of another FMU are refused
-//! state        u8       the state machine state
+//! interface    u32      Interface::code (0 ModelExchange, 1 CoSimulation)
+//! state        u32      State::code (the state's index, not its bit: room for FMI 3.0)
 //! time         f64      communication time
 //! start_time   f64
 //! stop flag    u8       0: no stop time, 1: stop time follows
@@ -17,13 +18,15 @@
 //! checksum     u64      FNV-1a of everything above
 //! ```
 
-use crate::instance::{Instance, Snapshot, State};
+use crate::instance::{Instance, Snapshot};
+use crate::machine::{Interface, State};
 use crate::model::Model;
 use crate::vars::{fnv1a64, FNV_OFFSET};
 
 const MAGIC: &[u8; 8] = b"SEATVIB\x02";
-/// Version of the byte layout; bytes of another version are refused.
-pub const FORMAT_VERSION: u32 = 1;
+/// Version of the byte layout; bytes of another version are refused. Version 1 stored the
+/// CS state as a u8 bit flag and no interface; version 2 stores both as u32 codes.
+pub const FORMAT_VERSION: u32 = 2;
 
 /// Serializes a snapshot.
 pub fn serialize<M: Model>(snapshot: &Snapshot<M>) -> Vec<u8> {
@@ -31,7 +34,8 @@ pub fn serialize<M: Model>(snapshot: &Snapshot<M>) -> Vec<u8> {
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     out.extend_from_slice(&snapshot.guid_hash.to_le_bytes());
-    out.push(snapshot.state as u8);
+    out.extend_from_slice(&snapshot.interface.code().to_le_bytes());
+    out.extend_from_slice(&snapshot.state.code().to_le_bytes());
     out.extend_from_slice(&snapshot.time.to_le_bytes());
     out.extend_from_slice(&snapshot.start_time.to_le_bytes());
     out.push(u8::from(snapshot.stop_time.is_some()));
@@ -122,7 +126,20 @@ pub fn deserialize<M: Model>(instance: &Instance<M>, bytes: &[u8]) -> Result<Sna
             instance.table.guid
         ));
     }
-    let state = State::from_u8(r.u8()?).ok_or("invalid state byte")?;
+    let interface_code = r.u32()?;
+    let interface = Interface::from_code(interface_code)
+        .ok_or_else(|| format!("invalid interface code {interface_code}"))?;
+    if interface != instance.interface {
+        return Err(format!(
+            "the state was saved by a {} instance, this one is {}",
+            interface.name(),
+            instance.interface.name()
+        ));
+    }
+    let state_code = r.u32()?;
+    let state = State::from_code(state_code)
+        .filter(|s| s.belongs_to(interface))
+        .ok_or_else(|| format!("invalid state code {state_code} for {}", interface.name()))?;
     let time = r.f64()?;
     let start_time = r.f64()?;
     let has_stop = r.u8()?;
@@ -154,6 +171,7 @@ pub fn deserialize<M: Model>(instance: &Instance<M>, bytes: &[u8]) -> Result<Sna
     };
     Ok(Snapshot {
         guid_hash,
+        interface,
         state,
         time,
         start_time,

@@ -151,7 +151,7 @@ pub enum Bytes {
     OtherVersion(u8),
     /// ... with the GUID hash changed and the checksum recomputed (a forged foreign state).
     OtherGuid(u8),
-    /// ... with the state-machine byte set to an invalid value, checksum recomputed.
+    /// ... with the state-machine code set to an invalid value, checksum recomputed.
     BadStateByte(u8),
     /// A serialized state of another FMU.
     Foreign(u8),
@@ -1538,7 +1538,11 @@ impl Exec<'_, '_> {
             InstVariant::EmptyName => name = String::new(),
             InstVariant::NullGuid => guid = CString::default(),
             InstVariant::WrongGuid => guid = c_name("{00000000-0000-0000-0000-000000000000}"),
-            InstVariant::ModelExchange => kind = ffi::MODEL_EXCHANGE,
+            InstVariant::ModelExchange => {
+                kind = ffi::MODEL_EXCHANGE;
+                // Accepted exactly when the FMU declares <ModelExchange>.
+                expect_ok = self.md.model_exchange;
+            }
             InstVariant::BadType(t) => kind = *t,
             InstVariant::NullFunctions => functions_null = true,
         }
@@ -1576,6 +1580,14 @@ impl Exec<'_, '_> {
             )
         });
         let has_logger = !functions_null && cb.logger.is_some();
+        if !c.is_null() && matches!(v, InstVariant::ModelExchange) && self.md.model_exchange {
+            // An FMU declaring <ModelExchange> must accept it. This oracle models the CS
+            // calling sequence: the ME instance is freed at once (its sequence is the subject
+            // of the ME tests).
+            // SAFETY: a live component just returned.
+            watched(|| unsafe { (api.free_instance)(c) });
+            return Ok(());
+        }
         if !c.is_null() {
             *self.next_id += 1;
             self.live.push(Live {
@@ -2282,10 +2294,11 @@ impl Exec<'_, '_> {
                                 "GUID hash changed"
                             }
                             _ => {
-                                if b.len() > 21 {
-                                    b[20] = 0x7f;
+                                // Serialized layout version 2: the state code (u32) at 24.
+                                if b.len() > 28 {
+                                    b[24] = 0x7f;
                                 }
-                                "state byte 0x7f"
+                                "state code 0x7f"
                             }
                         };
                         reseal(&mut b);

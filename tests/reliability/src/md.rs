@@ -105,6 +105,8 @@ pub struct ModelDescription {
     pub max_output_derivative_order: u32,
     /// `canHandleVariableCommunicationStepSize`.
     pub variable_step: bool,
+    /// A `<ModelExchange>` element is declared.
+    pub model_exchange: bool,
     /// `<LogCategories>` names.
     pub log_categories: Vec<String>,
     /// The variables in document order.
@@ -245,6 +247,7 @@ impl ModelDescription {
                 .and_then(|v| v.parse().ok())
                 .unwrap_or(0),
             variable_step: flag(cs, "canHandleVariableCommunicationStepSize"),
+            model_exchange: child("ModelExchange").is_some(),
             log_categories,
             vars,
             default_step,

@@ -1,0 +1,262 @@
+"""The plant as an FMI 2.0 Model Exchange FMU (issue 12): fmpy's CVode run against the exact
+response from the reference matrices, CS vs ME with the same held inputs, and the exact
+directional derivatives against A, B (reference.json) and C, D (written out here from the
+reference parameters), and a central finite difference through the FMU.
+
+The references are independent of the code under test: scipy's matrix exponential of the
+reference A, B, and the output equations transcribed from SPEC (head and seat loads)."""
+
+from __future__ import annotations
+
+from ctypes import c_double
+
+import numpy as np
+import pytest
+import scipy.linalg
+from scipy.integrate import solve_ivp
+
+import fmpy
+from fmpy.fmi2 import FMU2Model, FMU2Slave
+
+from conftest import INPUTS, OUTPUTS, STATES
+
+H = 1e-3
+
+
+def _rel(err: np.ndarray, ref: np.ndarray) -> float:
+    return float(np.max(np.abs(err)) / max(np.max(np.abs(ref)), 1e-300))
+
+
+def test_fmpy_cvode_model_exchange_equals_the_exact_response(plant_fmu, reference):
+    """fmpy simulate_fmu as ModelExchange (CVode, rtol 1e-10): the step response to constant
+    seat displacements, rates and actuator loads from rest vs the exact response
+    expm(A t) of the reference. (fmpy applies table inputs only at output points and CVode
+    steps past them, so a time-varying table is not integrated exactly by fmpy itself; the
+    multisine case is test_cs_and_me_agree_with_held_inputs with an exact-hold driver.)"""
+    dt = 1e-3
+    t = np.arange(0.0, 2.0 + dt / 2, dt)
+    v = np.array([3e-3, 5e-3, 0.01, 1e-3, -2e-3, 5e-3, 20.0, 50.0, 5.0])
+    table = np.zeros(2, dtype=[("time", float)] + [(n, float) for n in INPUTS])
+    table["time"] = [0.0, 2.0]
+    for j, n in enumerate(INPUTS):
+        table[n] = v[j]
+    res = fmpy.simulate_fmu(
+        str(plant_fmu),
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=1e-10,
+        stop_time=2.0,
+        output_interval=dt,
+        input=table,
+        output=STATES,
+    )
+    X = reference.simulate(np.tile(v, (len(t) - 1, 1)), dt)
+    got = np.column_stack([np.interp(t, res["time"], res[s]) for s in STATES])
+    errs = {s: _rel(got[:, j] - X[:, j], X[:, j]) for j, s in enumerate(STATES)}
+    print("ME (CVode rtol 1e-10) vs exact, max relative error per state:", errs)
+    assert max(errs.values()) <= 1e-7, errs
+
+
+class _ME:
+    """A direct fmpy FMU2Model instance in continuous-time mode."""
+
+    def __init__(self, unzipdir: str, md):
+        self.md = md
+        self.fmu = FMU2Model(
+            guid=md.guid,
+            unzipDirectory=unzipdir,
+            modelIdentifier=md.modelExchange.modelIdentifier,
+            instanceName="me",
+        )
+        self.fmu.instantiate()
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.fmu.newDiscreteStates()
+        self.fmu.enterContinuousTimeMode()
+        vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.vr = vr
+        self.in_vr = [vr[n] for n in INPUTS]
+        self.nx = len(md.derivatives)
+
+    def set_states(self, x):
+        self.fmu.setContinuousStates((c_double * self.nx)(*x), self.nx)
+
+    def states(self) -> np.ndarray:
+        buf = (c_double * self.nx)()
+        self.fmu.getContinuousStates(buf, self.nx)
+        return np.array(buf)
+
+    def derivatives(self) -> np.ndarray:
+        buf = (c_double * self.nx)()
+        self.fmu.getDerivatives(buf, self.nx)
+        return np.array(buf)
+
+    def rhs(self, t, x):
+        self.fmu.setTime(t)
+        self.set_states(x)
+        return self.derivatives()
+
+    def close(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+def test_cs_and_me_agree_with_held_inputs(plant_dir, plant_md):
+    """Inputs held over each 1 ms step (the CS contract): the CS FMU's exact hold step and
+    an ME integration of the same FMU (scipy DOP853 at rtol 1e-12 per step) agree."""
+    from conftest import make_inputs
+
+    V = make_inputs(H, 0.5, seed=7)
+    md = plant_md
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    cs = FMU2Slave(
+        guid=md.guid, unzipDirectory=plant_dir, modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName="cs",
+    )
+    cs.instantiate()
+    cs.setupExperiment(startTime=0.0)
+    cs.enterInitializationMode()
+    cs.exitInitializationMode()
+    me = _ME(plant_dir, md)
+    state_vr = [vr[s] for s in STATES]
+    x = me.states()
+    worst = 0.0
+    scale = 0.0
+    for i, v in enumerate(V):
+        cs.setReal([vr[n] for n in INPUTS], list(v))
+        cs.doStep(i * H, H)
+        me.fmu.setReal(me.in_vr, list(v))
+        sol = solve_ivp(me.rhs, (i * H, (i + 1) * H), x, method="DOP853", rtol=1e-12, atol=1e-15)
+        x = sol.y[:, -1]
+        x_cs = np.array(cs.getReal(state_vr))
+        worst = max(worst, float(np.max(np.abs(x - x_cs))))
+        scale = max(scale, float(np.max(np.abs(x_cs))))
+    me.close()
+    cs.terminate()
+    cs.freeInstance()
+    print(f"CS vs ME over {len(V)} held steps: max |dx| = {worst:.3e}, relative {worst / scale:.3e}")
+    assert worst / scale <= 1e-9
+
+
+# ---- directional derivatives ---------------------------------------------------------------
+
+
+def _output_matrices(reference):
+    """C, D of the plant's outputs over x = [q; q'] and v = INPUTS, from SPEC's equations with
+    the reference parameters (rows in OUTPUTS order)."""
+    A, B, p = reference.A, reference.B, reference.p
+    C = np.zeros((len(OUTPUTS), 10))
+    D = np.zeros((len(OUTPUTS), 9))
+    C[:10] = np.eye(10)
+    C[10:15], D[10:15] = A[5:], B[5:]
+    head = {
+        "head_ax": [(0, 1.0), (2, p["nz"]), (3, p["hz"])],
+        "head_az": [(1, 1.0), (2, -p["nx"]), (3, -p["hx"])],
+    }
+    for name, terms in head.items():
+        r = OUTPUTS.index(name)
+        for q, c in terms:
+            C[r] += c * A[5 + q]
+            D[r] += c * B[5 + q]
+    for a, (name, k, c) in enumerate(
+        [("seat_Fx", "kx", "cx"), ("seat_Fz", "kz", "cz"), ("seat_My", "ktheta", "ctheta")]
+    ):
+        r = OUTPUTS.index(name)
+        C[r, a], C[r, a + 5] = p[k], p[c]
+        D[r, a], D[r, a + 3], D[r, a + 6] = -p[k], -p[c], -1.0
+    return C, D
+
+
+def _jacobian(fmu, unknowns, knowns):
+    J = np.zeros((len(unknowns), len(knowns)))
+    for j, k in enumerate(knowns):
+        J[:, j] = fmu.getDirectionalDerivative(unknowns, [k], [1.0])
+    return J
+
+
+@pytest.fixture
+def me_plant(plant_dir, plant_md):
+    me = _ME(plant_dir, plant_md)
+    rng = np.random.default_rng(3)
+    me.set_states(rng.standard_normal(10) * 1e-2)
+    me.fmu.setReal(me.in_vr, list(rng.standard_normal(9) * 1e-2))
+    yield me
+    me.close()
+
+
+def test_directional_derivatives_equal_the_reference_matrices(me_plant, plant_md, reference):
+    md, vr = plant_md, me_plant.vr
+    states = [vr[s] for s in STATES]
+    inputs = [vr[n] for n in INPUTS]
+    ders = [d.variable.valueReference for d in md.derivatives]
+    outs = [vr[n] for n in OUTPUTS]
+    C, D = _output_matrices(reference)
+    checks = {
+        "A": (_jacobian(me_plant.fmu, ders, states), reference.A),
+        "B": (_jacobian(me_plant.fmu, ders, inputs), reference.B),
+        "C": (_jacobian(me_plant.fmu, outs, states), C),
+        "D": (_jacobian(me_plant.fmu, outs, inputs), D),
+    }
+    errs = {k: _rel(got - ref, ref) for k, (got, ref) in checks.items()}
+    print("directional derivatives vs reference, max relative error:", errs)
+    assert max(errs.values()) <= 1e-12, errs
+
+
+def test_directional_derivatives_follow_model_structure_and_finite_differences(me_plant, plant_md):
+    """Every (unknown, known) pair: a declared dependency equals a central difference through
+    the FMU to 1e-6 (relative to the row's scale); an undeclared one is exactly zero."""
+    md, fmu, vr = plant_md, me_plant.fmu, me_plant.vr
+    states = [vr[s] for s in STATES]
+    knowns = states + me_plant.in_vr
+    x0 = me_plant.states()
+    u0 = np.array(fmu.getReal(me_plant.in_vr))
+
+    def evaluate(dx, du):
+        me_plant.set_states(x0 + dx)
+        fmu.setReal(me_plant.in_vr, list(u0 + du))
+        return me_plant.derivatives(), np.array(fmu.getReal([vr[n] for n in OUTPUTS]))
+
+    der_vrs = [d.variable.valueReference for d in md.derivatives]
+    out_names = list(OUTPUTS)
+    e = 1e-6
+    # Central differences of every derivative and output along every known, once.
+    fd_der = np.zeros((10, len(knowns)))
+    fd_out = np.zeros((len(out_names), len(knowns)))
+    for j in range(len(knowns)):
+        dx, du = np.zeros(10), np.zeros(9)
+        if j < 10:
+            dx[j] = e
+        else:
+            du[j - 10] = e
+        (dp, yp), (dm, ym) = evaluate(dx, du), evaluate(-dx, -du)
+        fd_der[:, j] = (dp - dm) / (2 * e)
+        fd_out[:, j] = (yp - ym) / (2 * e)
+    evaluate(np.zeros(10), np.zeros(9))
+    rows = [(u, fd_der[der_vrs.index(u.variable.valueReference)]) for u in md.derivatives]
+    rows += [(u, fd_out[out_names.index(u.variable.name)]) for u in md.outputs]
+    pairs = 0
+    for unknown, fd in rows:
+        var = unknown.variable
+        declared = {d.valueReference for d in (unknown.dependencies or [])}
+        got = np.array([fmu.getDirectionalDerivative([var.valueReference], [k], [1.0])[0] for k in knowns])
+        scale = max(float(np.max(np.abs(got))), 1.0)
+        for j, k in enumerate(knowns):
+            if k in declared:
+                pairs += 1
+                assert abs(got[j] - fd[j]) <= 1e-6 * scale, (var.name, k, got[j], fd[j])
+            else:
+                assert got[j] == 0.0, f"d {var.name} / d vr {k} = {got[j]}: no dependency declared"
+    print(f"{pairs} declared (unknown, known) pairs match central differences to 1e-6")
+    assert pairs > 0
+
+
+def test_directional_derivative_refuses_non_unknowns_and_non_knowns(me_plant, plant_md):
+    from fmpy.fmi1 import FMICallException
+
+    vr = me_plant.vr
+    param = next(v.valueReference for v in plant_md.modelVariables if v.causality == "parameter")
+    with pytest.raises(FMICallException):
+        me_plant.fmu.getDirectionalDerivative([vr["z1_ddot"]], [param], [1.0])
+    with pytest.raises(FMICallException):
+        me_plant.fmu.getDirectionalDerivative([param], [vr["seat_z"]], [1.0])
