@@ -293,7 +293,13 @@ impl<M: Model> TableSlot<M> {
 
     /// Forgets a freed FMU state.
     pub fn remove_state(&self, address: usize) {
-        self.live().retain(|&a| a != address);
+        let mut live = self.live();
+        live.retain(|&a| a != address);
+        if live.is_empty() {
+            // Release the buffer: nothing of a static outlives the last state (an FMU library
+            // unloaded afterwards leaves no allocation behind).
+            *live = Vec::new();
+        }
     }
 
     /// True if `address` is a live FMU state of this model type (compares addresses only;

@@ -29,7 +29,8 @@ fn description_as_the_importer_reads_it() {
     let md = import.model_description();
     assert_eq!(md.fmi_version, "2.0");
     assert_eq!(md.model_name, ID);
-    assert!(md.model_exchange.is_none(), "Co-Simulation only");
+    let me = md.model_exchange.as_ref().expect("ModelExchange element");
+    assert_eq!(me.model_identifier, ID, "one binary for both interfaces");
     let cs = md.co_simulation.as_ref().expect("CoSimulation element");
     assert_eq!(cs.model_identifier, ID);
     assert_eq!(cs.can_handle_variable_communication_step_size, Some(true));
@@ -152,7 +153,7 @@ fn raw_instantiate(import: &Fmi2Import, guid: &str, fmu_type: binding::fmi2Type)
 }
 
 #[test]
-fn refuses_wrong_guid_and_model_exchange() {
+fn refuses_wrong_guid_and_accepts_model_exchange() {
     let import = import();
     let guid = import.model_description().guid.clone();
     assert!(
@@ -172,7 +173,7 @@ fn refuses_wrong_guid_and_model_exchange() {
         "an empty GUID must be refused"
     );
     assert!(
-        !raw_instantiate(&import, &guid, binding::fmi2Type_fmi2ModelExchange),
-        "a Co-Simulation-only FMU must refuse ModelExchange"
+        raw_instantiate(&import, &guid, binding::fmi2Type_fmi2ModelExchange),
+        "the plant declares <ModelExchange>: it must accept fmi2ModelExchange"
     );
 }
