@@ -9,7 +9,8 @@
 
 use seatvib_fmi2::{DefaultExperiment, Model, ModelInfo, TableBuilder, Variable as Var};
 use seatvib_model::{
-    InputVec, LinearModel, Params, PlantSimulator, Vec10, Vec5, N_PARAMS, PARAMETERS,
+    HeadPoint, InputVec, LinearModel, Params, PlantSimulator, Vec10, Vec5, HEAD_POINT_PARAMETERS,
+    N_PARAMS, PARAMETERS,
 };
 
 /// Names, units, display units and descriptions of the nine inputs, in the order of the
@@ -108,6 +109,9 @@ pub struct PlantVars {
     /// The first of the twenty outputs, declared as one block: positions (5), rates (5),
     /// accelerations (5), head_ax, head_az, seat loads (3).
     outputs: usize,
+    /// The two head-point parameters ([`HEAD_POINT_PARAMETERS`]), declared after the outputs
+    /// so that every other value reference is what it was before they existed.
+    head_point: usize,
 }
 
 /// Number of outputs (one block of value references, see [`PlantVars`]).
@@ -117,6 +121,8 @@ const N_OUTPUTS: usize = 20;
 #[derive(Clone, Debug)]
 pub struct Plant {
     sim: PlantSimulator,
+    /// Where on the head `head_ax`, `head_az` are taken (default: the centre G2).
+    head_point: HeadPoint,
 }
 
 fn rate_unit(unit: &str) -> &'static str {
@@ -149,7 +155,9 @@ impl Plant {
     #[inline]
     fn write_outputs_with(&self, vars: &PlantVars, values: &mut [f64], v: &InputVec, qdd: &Vec5) {
         let x = &self.sim.x;
-        let (head_ax, head_az) = self.sim.head_acceleration(qdd);
+        let (head_ax, head_az) = self
+            .head_point
+            .acceleration(self.sim.head_acceleration(qdd), qdd);
         let loads = self.sim.seat_loads(v);
         let out = &mut values[vars.outputs..vars.outputs + N_OUTPUTS];
         out[..10].copy_from_slice(x.as_slice());
@@ -223,7 +231,8 @@ impl Model for Plant {
             Var::output(
                 "head_ax",
                 Some("m/s2"),
-                "Absolute fore-and-aft acceleration of the head centre G2 (linearised)",
+                "Absolute fore-and-aft acceleration of the head point (linearised; G2 unless \
+                 head_point_x, head_point_z move it)",
             )
             .with_display_unit("g")
             .with_dependencies(&all_inputs),
@@ -232,7 +241,8 @@ impl Model for Plant {
             Var::output(
                 "head_az",
                 Some("m/s2"),
-                "Absolute vertical acceleration of the head centre G2 (linearised, without g)",
+                "Absolute vertical acceleration of the head point (linearised, without g; G2 \
+                 unless head_point_x, head_point_z move it)",
             )
             .with_display_unit("g")
             .with_dependencies(&all_inputs),
@@ -273,10 +283,16 @@ impl Model for Plant {
                 && t.len() == positions + N_OUTPUTS,
             "the plant's outputs must be declared as one block"
         );
+        let head_point = t.add_all(
+            HEAD_POINT_PARAMETERS
+                .iter()
+                .map(|p| Var::parameter(p.name, p.default, p.unit, p.description)),
+        );
         PlantVars {
             params,
             inputs,
             outputs: positions,
+            head_point,
         }
     }
 
@@ -285,8 +301,11 @@ impl Model for Plant {
         array.copy_from_slice(&values[vars.params..vars.params + N_PARAMS]);
         let params = Params::from_array(&array);
         let model = LinearModel::new(&params).map_err(|e| e.to_string())?;
+        let mut offsets = [0.0; 2];
+        offsets.copy_from_slice(&values[vars.head_point..vars.head_point + 2]);
         let plant = Plant {
             sim: PlantSimulator::new(model),
+            head_point: HeadPoint::from_array(&offsets)?,
         };
         let v = Self::input_vector(vars, values);
         plant.write_outputs(vars, values, &v);
@@ -371,7 +390,7 @@ seatvib_fmi2::export_fmu!(Plant);
 /// and the conventions a user needs.
 pub fn documentation_html() -> String {
     let mut rows = String::new();
-    for p in PARAMETERS.iter() {
+    for p in PARAMETERS.iter().chain(HEAD_POINT_PARAMETERS.iter()) {
         rows.push_str(&format!(
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             p.name,
@@ -398,7 +417,12 @@ pub fn documentation_html() -> String {
          checked: finite, positive masses, inertias, springs and dampers, a unit viscera \
          axis, and open-loop stability (ktheta + kh &gt; g Sx and kh &gt; g m2 hz). A refused \
          set returns fmi2Error with a message naming the parameter; the instance stays in \
-         initialization mode so the value can be corrected.</p>\n"
+         initialization mode so the value can be corrected.</p>\n\
+         <h2>Head measurement point</h2><p>head_ax and head_az are the accelerations of a \
+         point at head_point_x (forward), head_point_z (upward) from the head centre G2 along \
+         the head axes, e.g. a bite bar; both default to 0 (G2), which changes nothing. They \
+         change no dynamics. A calibrated set (presets/iso5982-mean.ssv) moves the point to \
+         match ISO 5982 seat-to-head transmissibility.</p>\n"
     )
 }
 

@@ -13,8 +13,11 @@ controller's law ``u = -Kp (q - T ub) - Kv q' = -K x + Kp T ub`` (CONTROLLER.md 
     open loop:    X(s) = (sI - A)^-1 Bw [e_j; s e_j]
     closed loop:  X(s) = (sI - A + Bu K)^-1 (Bw [e_j; s e_j] + Bu Kp T e_j)
 
-Outputs (`channels`): the five q's, the linearised head-centre displacements
-head_x = x1 + nz theta1 + hz theta2, head_z = z1 - nx theta1 - hx theta2, and the seat loads
+Outputs (`channels`): the five q's, the linearised head-point displacements
+head_x = x1 + nz theta1 + (hz + pz) theta2, head_z = z1 - nx theta1 - (hx + px) theta2 (px, pz =
+the parameters head_point_x, head_point_z: the point's offsets from the head centre G2 along the
+head axes; 0 by default, and then hx + 0.0 = hx, so the default channels are exactly the
+head-centre ones), and the seat loads
 (force/moment of the body on the seat, the plant's seat_Fx, seat_Fz, seat_My):
 ``kx (x1 - xs) + cx (x1' - xs') - Fx`` etc., the absolute accelerations ``x1_ddot``...
 ``s3_ddot`` and the head-centre accelerations ``head_ax``, ``head_az``. A ratio of displacements equals the ratio of
@@ -43,7 +46,7 @@ import scipy.linalg
 import scipy.optimize
 
 from .interface import LOADS as LOAD_CHANNELS
-from .interface import PARAMETERS
+from .interface import HEAD_POINT_PARAMETERS, PARAMETERS
 from .interface import Q as Q_NAMES
 
 SEAT_DIRECTIONS = ["xs", "zs", "thetas"]
@@ -77,8 +80,10 @@ class LinearModel:
     # ---- construction ------------------------------------------------------------------------
     @classmethod
     def from_params(cls, params: dict) -> "LinearModel":
-        """SPEC.md section 3, term by term."""
+        """SPEC.md section 3, term by term. `params` needs the 26 PARAMETERS; the head-point
+        offsets HEAD_POINT_PARAMETERS are optional (default 0: the head centre G2)."""
         p = {k: float(params[k]) for k in PARAMETERS}
+        p.update({k: float(params.get(k, 0.0)) for k in HEAD_POINT_PARAMETERS})
         m1, m2, m3 = p["m1"], p["m2"], p["m3"]
         d1x, d1z, nx, nz = p["d1x"], p["d1z"], p["nx"], p["nz"]
         hx, hz, vx, vz, ex, ez = p["hx"], p["hz"], p["vx"], p["vz"], p["ex"], p["ez"]
@@ -211,8 +216,9 @@ class LinearModel:
         s = 2j * math.pi * f
         q, qd = X[:, :5], X[:, 5:]
         out = {name: q[:, i] for i, name in enumerate(Q_NAMES)}
-        out["head_x"] = q[:, 0] + p["nz"] * q[:, 2] + p["hz"] * q[:, 3]
-        out["head_z"] = q[:, 1] - p["nx"] * q[:, 2] - p["hx"] * q[:, 3]
+        hx, hz = self.head_point_arms()
+        out["head_x"] = q[:, 0] + p["nz"] * q[:, 2] + hz * q[:, 3]
+        out["head_z"] = q[:, 1] - p["nx"] * q[:, 2] - hx * q[:, 3]
         e = np.zeros(3)
         e[j] = 1.0
         u = np.zeros((len(f), 3), dtype=complex)
@@ -232,9 +238,15 @@ class LinearModel:
         qdd = (X @ self.A.T + v @ self.Bw.T + u @ self.Bu.T)[:, 5:]
         for i, name in enumerate(Q_NAMES):
             out[name + "_ddot"] = qdd[:, i]
-        out["head_ax"] = qdd[:, 0] + p["nz"] * qdd[:, 2] + p["hz"] * qdd[:, 3]
-        out["head_az"] = qdd[:, 1] - p["nx"] * qdd[:, 2] - p["hx"] * qdd[:, 3]
+        out["head_ax"] = qdd[:, 0] + p["nz"] * qdd[:, 2] + hz * qdd[:, 3]
+        out["head_az"] = qdd[:, 1] - p["nx"] * qdd[:, 2] - hx * qdd[:, 3]
         return out
+
+    def head_point_arms(self) -> tuple[float, float]:
+        """(hx + head_point_x, hz + head_point_z): the head point's offsets from the neck pivot
+        N in head axes (the lever arms of theta2 in head_z and head_x)."""
+        p = self.params
+        return (p["hx"] + p.get("head_point_x", 0.0), p["hz"] + p.get("head_point_z", 0.0))
 
     def transmissibility(self, f, direction, gain=None) -> dict:
         X = self.frf(f, direction, gain)

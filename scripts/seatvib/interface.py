@@ -15,6 +15,10 @@ VEHICLES = {"quarter": "QuarterCarSeat", "half": "HalfCarSeat"}
 PARAMETERS = (
     "m1 m2 m3 J1 J2 d1x d1z nx nz hx hz vx vz ex ez kx kz ktheta kh kv cx cz ctheta ch cv g"
 ).split()
+# two more parameters that change no dynamics, only where head_ax and head_az are taken: the head
+# measurement point's forward and upward offsets from the head centre G2 in head axes (m; default
+# 0 = G2). Declared after the outputs in the modelDescription.
+HEAD_POINT_PARAMETERS = ["head_point_x", "head_point_z"]
 MASS_PARAMETERS = ["m1", "m2", "m3", "J1", "J2"]
 STIFFNESS_PARAMETERS = ["kx", "kz", "ktheta", "kh", "kv"]
 DAMPING_PARAMETERS = ["cx", "cz", "ctheta", "ch", "cv"]

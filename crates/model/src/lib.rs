@@ -3,7 +3,8 @@
 //! For: the parameter table with defaults, units and provenance ([`PARAMETERS`], [`Params`],
 //! validation with readable messages), the linearised plant of SPEC.md section 3
 //! ([`LinearModel`]: M, C, K, Kb, Cb, S and the state space A, B), its undamped natural
-//! frequencies and open-loop poles, head accelerations and seat interface loads, and the exact
+//! frequencies and open-loop poles, head accelerations (at G2 or at a head measurement point,
+//! [`HeadPoint`]) and seat interface loads, and the exact
 //! zero-order-hold time stepping ([`Zoh`], [`ZohCache`], [`PlantSimulator`]) that the plant
 //! FMU wraps.
 //!
@@ -14,11 +15,13 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+mod head_point;
 mod linear;
 mod params;
 mod simulator;
 mod zoh;
 
+pub use head_point::{HeadPoint, HEAD_POINT_PARAMETERS};
 pub use linear::{
     rigid_seat_map, InputVec, LinearModel, Mat10, Mat10x9, Mat5, Mat5x3, Vec10, Vec5, N_ACTUATORS,
     N_DOF, N_INPUTS, N_SEAT_INPUTS, N_STATES,
