@@ -1,5 +1,9 @@
 """The `seatvib` command: ISO 2631-1 comfort, transmissibility and apparent mass through the
-FMUs, reports and parameter sweeps."""
+FMUs, reports, parameter sweeps and the calibration of the occupant (`fit`).
+
+Every command that runs the occupant takes `--params FILE.ssv` (an SSP 1.0 parameter set such
+as presets/iso5982-mean.ssv): the plant gets its values as start values, and the controller is
+designed on that occupant."""
 
 from __future__ import annotations
 
@@ -17,6 +21,18 @@ def _common(p: argparse.ArgumentParser):
     p.add_argument("--fmu-dir", type=Path, default=None,
                    help="folder with SeatedBody5DOF.fmu, PolePlacementController.fmu and QuarterCarSeat.fmu "
                         "(default $SEATVIB_FMU_DIR or the repository's build/fmus)")
+    p.add_argument("--params", type=Path, default=None, metavar="FILE.ssv",
+                   help="occupant parameters (SSP 1.0 .ssv, e.g. presets/iso5982-mean.ssv) for the plant; "
+                        "the controller is designed on the same occupant (default: the plant's start values)")
+
+
+def _plant_params(args) -> dict | None:
+    """The --params file's plant parameters (validated), or None."""
+    if getattr(args, "params", None) is None:
+        return None
+    from .ssv import plant_params
+
+    return plant_params(args.params)
 
 
 def _floats(text: str) -> list[float]:
@@ -48,14 +64,15 @@ def cmd_report(args) -> int:
     from .report import build_report
 
     build_report(args.out, args.fmu_dir, seconds=args.seconds, seed=args.seed, road_class=args.road_class,
-                 speed=args.speed, measure=not args.no_measure, resonance_md=args.resonance_table)
+                 speed=args.speed, measure=not args.no_measure, resonance_md=args.resonance_table,
+                 plant_params=_plant_params(args))
     return 0
 
 
 def cmd_comfort(args) -> int:
     from . import report
 
-    s = report.setup(args.fmu_dir, controller_params=_ctrl_params(args))
+    s = report.setup(args.fmu_dir, _plant_params(args), controller_params=_ctrl_params(args))
     cf = report.comfort(s, args.seconds, args.skip, args.road_class, args.speed, args.seed, args.h)
     cols = ["channel", "weighting", "aw_open", "aw_closed", "reduction_pct", "mtvv_open", "mtvv_closed",
             "vdv_open", "vdv_closed", "crest_open", "crest_closed"]
@@ -77,7 +94,7 @@ def cmd_transmissibility(args) -> int:
     from . import plots, report
     from .frequency import OUTPUT_CHANNELS
 
-    s = report.setup(args.fmu_dir, controller_params=_ctrl_params(args))
+    s = report.setup(args.fmu_dir, _plant_params(args), controller_params=_ctrl_params(args))
     f = np.geomspace(args.fmin, args.fmax, args.n)
     mf = np.geomspace(max(args.fmin, 0.3), args.fmax, args.measure) if args.measure else None
     dirs = [args.direction] if args.direction else ["xs", "zs", "thetas"]
@@ -110,7 +127,7 @@ def cmd_transmissibility(args) -> int:
 def cmd_apparent_mass(args) -> int:
     from . import report
 
-    s = report.setup(args.fmu_dir)
+    s = report.setup(args.fmu_dir, _plant_params(args))
     rows = report.apparent_mass_peaks(s, measure=not args.no_measure)
     print("Open-loop apparent-mass peaks (|-seat_F / seat acceleration|), analytic and through the plant FMU")
     print(report.text_table(rows))
@@ -121,7 +138,7 @@ def cmd_modes(args) -> int:
     from . import report
     from .frequency import mode_table
 
-    s = report.setup(args.fmu_dir, controller_params=_ctrl_params(args))
+    s = report.setup(args.fmu_dir, _plant_params(args), controller_params=_ctrl_params(args))
     ol = mode_table(s.model)
     cl = mode_table(s.model, s.gain)
     rows = [{"mode": i + 1, "open_fn_Hz": o["fn_Hz"], "open_zeta": o["zeta"],
@@ -161,6 +178,8 @@ def cmd_sweep(args) -> int:
     fmus = sweep.fmu_blobs(args.fmu_dir)
     kw = {"design": args.design, "road_class": args.road_class, "speed": args.speed, "road_seed": args.road_seed,
           "seconds": args.seconds}
+    if args.params is not None:
+        kw["base"] = _plant_params(args)
     progress = sys.stderr.isatty() if args.progress == "auto" else args.progress == "on"
     print(f"{len(samples)} samples, scheduler: {args.scheduler or 'local cluster (' + str(args.workers) + ' processes)'}",
           file=sys.stderr)
@@ -173,6 +192,66 @@ def cmd_sweep(args) -> int:
     cols = ["sample"] + [k for k in sweep.FACTORS if df[k].nunique() > 1] + [
         "max_real_pole", "worst_peak_change_dB", "aw_seat_z_reduction_pct", "aw_head_pitch_reduction_pct", "Fz_peak"]
     print(df[cols].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    return 0
+
+
+def cmd_fit(args) -> int:
+    from . import fit as F
+    from . import report
+    from .ssv import plant_params, write_ssv
+
+    start = F.default_params()
+    if args.params is not None:
+        start.update(plant_params(args.params))
+    for item in args.start or []:
+        k, _, v = item.partition("=")
+        if k not in F.FITTABLE or not v:
+            raise SystemExit(f"--start {item!r}: expected NAME=VALUE with NAME a plant parameter")
+        start[k] = float(v)
+    names = [n.strip() for n in args.fit.split(",") if n.strip()]
+    bounds = {}
+    for item in args.bounds or []:
+        k, _, rng = item.partition("=")
+        lo, _, hi = rng.partition(":")
+        try:
+            bounds[k] = (float(lo), float(hi))
+        except ValueError:
+            raise SystemExit(f"--bounds {item!r}: expected NAME=LO:HI") from None
+    try:
+        targets = [F.parse_target(t, start, args.phase_weight) for t in (args.target or ["iso5982", "am-band"])]
+    except (ValueError, F.CsvError) as e:
+        raise SystemExit(f"seatvib fit: {e}") from None
+    validator = None
+    if args.validate == "fmu":
+        plant, _ = __import__("seatvib.cosim", fromlist=["x"]).plant_and_controller(args.fmu_dir)
+        validator = F.FmuValidator(plant)
+    try:
+        res = F.fit(targets, names, start=start, bounds=bounds, validator=validator)
+    except ValueError as e:
+        raise SystemExit(f"seatvib fit: {e}") from None
+    finally:
+        if validator is not None:
+            validator.close()
+    print(f"fitted {len(names)} parameters to {len(targets)} target(s): {res.message} "
+          f"({res.evaluations} evaluations, {res.rejected} candidates refused by the {res.validator} check)")
+    print(report.text_table(res.table()))
+    print("residual per target (rms over its frequencies; a band: the distance outside it)")
+    print(report.text_table(res.residual_table()))
+    iso = F.iso_summary(res.params)
+    am = F.apparent_mass_summary(res.params)
+    print(f"ISO 5982 mean: rms |H| deviation 0.5-20 Hz {iso['rms']:.4f}; |H(4 Hz)| = {iso['H4']:.3f}, "
+          f"|H(5 Hz)| = {iso['H5']:.3f}; peak {iso['peak']:.3f} at {iso['peak_f_Hz']:.2f} Hz")
+    print(f"normalised vertical apparent mass: peak {am['am_z_peak']:.3f} at {am['am_z_peak_f_Hz']:.2f} Hz; "
+          f"fore-aft apparent-mass peaks below 3 Hz: "
+          + ", ".join(f"{v:.1f} kg at {f:.2f} Hz" for f, v in am["am_x_peaks_below_3Hz"]))
+    out = Path(args.out)
+    values = {k: res.params[k] for k in F.FITTABLE}
+    desc = (f"seatvib fit of {', '.join(names)} to {', '.join(t.name for t in targets)}; "
+            f"ISO 5982 rms {iso['rms']:.4f}")
+    ssv = write_ssv(out.with_suffix(".ssv"), values, args.name or out.stem, desc)
+    png = F.plot_fit(out.with_suffix(".png"), res)
+    report.write_csv(out.with_name(out.stem + "_parameters.csv"), res.table())
+    print(f"wrote {ssv}, {png}", file=sys.stderr)
     return 0
 
 
@@ -262,6 +341,27 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--progress", choices=["auto", "on", "off"], default="auto")
     p.add_argument("--out", type=Path, default=Path("build/sweep.csv"), help=".csv or .parquet")
     p.set_defaults(fn=cmd_sweep)
+    p = sub.add_parser("fit", help="fit occupant parameters to ISO 5982, the apparent-mass band or measured CSVs",
+                       description="Least-squares fit (scipy least_squares, bounds) of plant parameters to "
+                                   "frequency-response targets; writes OUT.ssv, OUT.png and OUT_parameters.csv.")
+    _common(p)
+    p.add_argument("--fit", required=True, metavar="NAMES",
+                   help="comma-separated parameters to fit (any of the 26 model parameters, head_point_x, head_point_z)")
+    p.add_argument("--target", action="append", metavar="SPEC",
+                   help="iso5982, am-band, keep:QUANTITY or QUANTITY=FILE.csv, each optionally @WEIGHT[,PHASE_WEIGHT] "
+                        "(repeatable; default iso5982 and am-band). QUANTITY: apparent_mass_z, apparent_mass_x, "
+                        "transmissibility_head_z, transmissibility_head_x, transmissibility_head_pitch, "
+                        "cross_apparent_mass_xz; FILE.csv columns frequency_hz,modulus,phase_deg (SI)")
+    p.add_argument("--bounds", action="append", metavar="NAME=LO:HI", help="search interval of a parameter")
+    p.add_argument("--start", action="append", metavar="NAME=VALUE", help="start value (after --params)")
+    p.add_argument("--phase-weight", type=float, default=1.0,
+                   help="weight of the phase residuals relative to the modulus ones, for targets without their own (default 1)")
+    p.add_argument("--validate", choices=["rules", "fmu"], default="rules",
+                   help="check each candidate with the plant's validation rules in Python (default) or by "
+                        "initialising the plant FMU with it")
+    p.add_argument("--out", default="build/fit/fit", help="output path without suffix (default build/fit/fit)")
+    p.add_argument("--name", help="name of the .ssv parameter set (default: the --out file name)")
+    p.set_defaults(fn=cmd_fit)
     return ap
 
 

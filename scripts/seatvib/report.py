@@ -44,10 +44,15 @@ class Setup:
 
 
 def setup(fmu_dir=None, plant_params: dict | None = None, controller_params: dict | None = None) -> Setup:
+    """The FMUs, the occupant (the plant's start values updated with `plant_params`, e.g. an
+    .ssv preset's) and the controller designed on that same occupant (its copy of the 26 model
+    parameters of `plant_params`, then `controller_params`)."""
+    from .ssv import controller_params as design_params
+
     plant, ctrl = cosim.plant_and_controller(fmu_dir)
     params = cosim.start_values(plant)
     params.update(plant_params or {})
-    cparams = dict(controller_params or {})
+    cparams = {**design_params(plant_params or {}), **(controller_params or {})}
     with cosim.Slave(ctrl, "controller") as c:
         c.start(cparams)
         gain = cosim.controller_gain(c)
@@ -228,11 +233,13 @@ img{max-width:100%;border:1px solid #ddd;margin:0.4em 0}code{background:#f4f4f4}
 
 def build_report(out, fmu_dir=None, seconds: float = 30.0, seed: int = 0, road_class: str = "C",
                  speed: float = 20.0, measure: bool = True, resonance_md=DEFAULT_RESONANCE_MD,
-                 log=print) -> Path:
+                 log=print, plant_params: dict | None = None) -> Path:
+    """The report of the occupant `plant_params` (default: the plant's start values, the SPEC
+    occupant), the controller designed on it."""
     t_start = time.time()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    s = setup(fmu_dir)
+    s = setup(fmu_dir, plant_params)
     log(f"FMUs: {s.plant}, {s.controller}")
     f = np.geomspace(0.2, 20.0, 300)
     mf = np.geomspace(0.3, 20.0, 24) if measure else None

@@ -41,7 +41,7 @@ import numpy as np
 from . import cosim, iso2631
 from .comfort import B6_CHANNELS, actuator_summary
 from .frequency import LinearModel, peak_table
-from .interface import DAMPING_PARAMETERS, MASS_PARAMETERS, STIFFNESS_PARAMETERS
+from .interface import DAMPING_PARAMETERS, HEAD_POINT_PARAMETERS, MASS_PARAMETERS, STIFFNESS_PARAMETERS
 
 FACTORS = ["mass_scale", "stiffness_scale", "damping_scale", "pole_scale", "pole_damping"]
 DEFAULTS = {"mass_scale": 1.0, "stiffness_scale": 1.0, "damping_scale": 1.0,
@@ -128,16 +128,19 @@ def _local_fmu(blob) -> str:
 
 def run_sample(sample: dict, fmus: dict, design: str = "nominal", road_class: str = "C",
                speed: float = 20.0, road_seed: int = 0, seconds: float = 6.0, skip: float = 1.0,
-               h: float = 1e-3) -> dict:
+               h: float = 1e-3, base: dict | None = None) -> dict:
     """Metrics of one sample (see the module docstring). `fmus` maps "plant", "controller" and
     "vehicle" (QuarterCarSeat; default: the one in the default FMU folder) to a path or (file
-    name, bytes)."""
+    name, bytes). `base`: the nominal occupant's parameters over the plant's start values (e.g.
+    an .ssv preset), which the sample's factors scale."""
     plant = _local_fmu(fmus["plant"])
     ctrl = _local_fmu(fmus["controller"])
     vehicle = _local_fmu(fmus["vehicle"]) if "vehicle" in fmus else "quarter"
     nominal = cosim.start_values(plant)
+    nominal.update(base or {})
     occ = occupant_params(nominal, sample)
-    cparams = dict(nominal if design == "nominal" else occ)
+    cparams = {k: v for k, v in (nominal if design == "nominal" else occ).items()
+               if k not in HEAD_POINT_PARAMETERS}
     cparams["pole_scale"] = sample.get("pole_scale", DEFAULTS["pole_scale"])
     cparams["pole_damping"] = sample.get("pole_damping", DEFAULTS["pole_damping"])
     row = {k: sample[k] for k in ["sample"] + FACTORS if k in sample}
