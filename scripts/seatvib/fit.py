@@ -287,7 +287,7 @@ def apparent_mass_band_target(weight: float = 1.0, n: int = DEFAULT_N_FREQ,
     """The Fairley & Griffin normalised vertical apparent-mass band: at each frequency the range
     (modulus and phase) of `fairley_griffin` over the non-moving-mass fractions."""
     f = log_frequencies(n)
-    curves = np.array([fairley_griffin(f, a) for a in np.linspace(fractions[0], fractions[1], 15)])
+    curves = np.array([fairley_griffin(f, a) for a in np.linspace(fractions[0], fractions[1], 57)])
     mod, ph = np.abs(curves), np.angle(curves)
     return Target("am-band", "apparent_mass_z", f, mod_lo=mod.min(0), mod_hi=mod.max(0),
                   phase_lo=ph.min(0), phase_hi=ph.max(0), weight=weight, phase_weight=phase_weight,

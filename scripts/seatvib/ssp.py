@@ -38,6 +38,10 @@ Command line::
     python -m seatvib.ssp                      # build/ssp/QuarterCarSeat.ssp, HalfCarSeat.ssp
     python -m seatvib.ssp --vehicle PATH.fmu   # build/ssp/<its model identifier>.ssp
     python -m seatvib.ssp --open-loop --param vehicle.road_class=4 --step 5e-4 --out DIR
+    python -m seatvib.ssp --params presets/iso5982-mean.ssv   # another occupant (SSP 1.0 .ssv)
+
+``--params FILE.ssv`` binds the file's values to the plant and the 26 model parameters among
+them to the controller (designed on the same occupant); ``--param`` bindings come after it.
 """
 
 from __future__ import annotations
@@ -417,8 +421,17 @@ def main(argv=None) -> int:
     ap.add_argument("--open-loop", action="store_true", help="controller enabled = false")
     ap.add_argument("--param", action="append", metavar="COMPONENT.NAME=VALUE",
                     help="parameter binding, e.g. vehicle.road_class=4 (repeatable)")
+    ap.add_argument("--params", metavar="FILE.ssv",
+                    help="occupant parameter set (SSP 1.0 .ssv) for the plant and the controller's design")
     a = ap.parse_args(argv)
-    params = _parse_params(a.param)
+    params: dict[str, dict] = {}
+    if a.params:
+        from .ssv import controller_params, plant_params
+
+        occupant = plant_params(a.params)
+        params = {"plant": dict(occupant), "controller": controller_params(occupant)}
+    for comp, values in _parse_params(a.param).items():
+        params.setdefault(comp, {}).update(values)
     if a.open_loop:
         params.setdefault("controller", {})["enabled"] = False
     vehicles = a.vehicle or list(VEHICLES)
