@@ -663,3 +663,45 @@ def plot_fit(path, result: FitResult) -> Path:
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def plot_presets(path, presets: dict) -> Path:
+    """The README figure: |H| and phase of the head-point vertical transmissibility against the
+    ISO 5982 mean, and the normalised vertical apparent mass against the Fairley & Griffin band,
+    for each preset ({label: params})."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    f = np.geomspace(0.5, 20, 300)
+    fig, ax = plt.subplots(1, 3, figsize=(14, 4.2))
+    iso = iso5982_mean(f)
+    ax[0].plot(f, np.abs(iso), "k-", lw=2.5, label="ISO 5982 mean")
+    ax[1].plot(f, np.degrees(np.angle(iso)), "k-", lw=2.5)
+    band = apparent_mass_band_target(n=300)
+    ax[2].fill_between(band.f, band.mod_lo, band.mod_hi, color="0.8", label="Fairley & Griffin band")
+    for k, (label, p) in enumerate(presets.items()):
+        m = LinearModel.from_params(p)
+        h = response(m, "transmissibility_head_z", f)
+        s = iso_summary(p)
+        ax[0].plot(f, np.abs(h), f"C{k}-", label=f"{label} (rms {s['rms']:.3f})")
+        ax[1].plot(f, np.degrees(np.angle(h)), f"C{k}-")
+        ax[2].plot(band.f, np.abs(band.model_response(m)), f"C{k}-", label=label)
+    ax[0].set_ylabel("|head_z / seat_z|")
+    ax[1].set_ylabel("phase [deg]")
+    ax[2].set_ylabel("apparent mass / value at 0.5 Hz")
+    for a, title in zip(ax, ("seat-to-head vertical transmissibility", "its phase",
+                             "normalised vertical apparent mass")):
+        a.set_xscale("log")
+        a.set_xlabel("frequency [Hz]")
+        a.set_title(title, fontsize=10)
+        a.grid(True, which="both", alpha=0.3)
+    ax[0].legend(fontsize=8)
+    ax[2].legend(fontsize=8)
+    fig.tight_layout()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
