@@ -16,6 +16,9 @@ Targets
   non-moving mass: `fairley_griffin` over the non-moving-mass fractions 0-0.28 spans the
   published band (normalised peak 1.32-1.49 at 4.1-4.3 Hz). The target is the band itself:
   inside it the residual is zero; the model is normalised by its own 0.5 Hz value;
+* ``b1``: bar B1 of CONTROLLER.md for the default controller designed on the candidate (every
+  one of the 21 closed-loop transmissibility peaks at least 2 dB, plus a margin, below the
+  open-loop one; `ControllerBarTarget`, `seatvib.design`): zero residual when met;
 * ``QUANTITY=FILE.csv``: a user's measurement, columns ``frequency_hz,modulus,phase_deg``
   (a header line with these names, then one row per frequency, increasing, > 0), modulus in SI
   units, for one of `QUANTITIES`.
@@ -227,6 +230,17 @@ class Target:
     def is_band(self) -> bool:
         return self.value is None
 
+    @property
+    def n_residuals(self) -> int:
+        return 2 * len(self.f)
+
+    def evaluate(self, model: LinearModel) -> np.ndarray:
+        """The weighted residual vector of `model`."""
+        return self.residuals(self.model_response(model))
+
+    def misfit(self, model: LinearModel) -> dict:
+        return self.deviation(self.model_response(model))
+
     def model_response(self, model: LinearModel) -> np.ndarray:
         g = response(model, self.quantity, self.f)
         if self.normalise_at is not None:
@@ -292,6 +306,50 @@ def apparent_mass_band_target(weight: float = 1.0, n: int = DEFAULT_N_FREQ,
     return Target("am-band", "apparent_mass_z", f, mod_lo=mod.min(0), mod_hi=mod.max(0),
                   phase_lo=ph.min(0), phase_hi=ph.max(0), weight=weight, phase_weight=phase_weight,
                   normalise_at=0.5)
+
+
+@dataclass
+class ControllerBarTarget:
+    """Bar B1 of CONTROLLER.md as a fit target (``b1``): the default controller design
+    (`seatvib.design.rule_gain`, pole rule `scale`, `zeta`) on the candidate occupant must lower
+    the peak of each of the 21 transmissibility channels by at least 2 dB. Residuals: per
+    channel the excess of its change over ``-2 dB - margin_db`` (zero when met), in nepers,
+    scaled by sqrt(weight / 21). Its misfit's ``rms_modulus`` is the worst channel's excess over
+    the bar in dB (0 = met), ``worst_change_dB`` the worst change itself."""
+
+    weight: float = 1.0
+    margin_db: float = 0.3
+    scale: float = 1.2
+    zeta: float = 0.75
+    name: str = "b1"
+    quantity: str = "controller_b1"
+    phase_weight: float = 0.0
+    f: np.ndarray = field(default_factory=lambda: np.geomspace(0.2, 20.0, 300))
+    normalise_at: float | None = None
+
+    n_residuals = 21
+
+    def changes(self, model: LinearModel) -> np.ndarray:
+        from . import design
+
+        return design.b1_changes(model, f=self.f, scale=self.scale, zeta=self.zeta)
+
+    def evaluate(self, model: LinearModel) -> np.ndarray:
+        from . import design
+
+        try:
+            ch = self.changes(model).ravel()
+        except np.linalg.LinAlgError:
+            return np.full(self.n_residuals, REJECTED_RESIDUAL)
+        excess = np.maximum(0.0, ch - (design.B1_BAR_DB - self.margin_db)) / (20 / math.log(10))
+        return math.sqrt(self.weight / self.n_residuals) * excess
+
+    def misfit(self, model: LinearModel) -> dict:
+        from . import design
+
+        worst = float(self.changes(model).max())
+        return {"rms_modulus": max(0.0, worst - design.B1_BAR_DB), "rms_relative": float("nan"),
+                "rms_phase_deg": float("nan"), "worst_change_dB": worst}
 
 
 class CsvError(ValueError):
@@ -386,8 +444,9 @@ def keep_target(quantity: str, params: dict | None = None, weight: float = 1.0,
 
 
 def parse_target(spec: str, start: dict | None = None, phase_weight: float = 1.0) -> Target:
-    """`iso5982`, `am-band`, `keep:QUANTITY` (its response in the start set `start`) or
-    `QUANTITY=FILE.csv`, each optionally `@WEIGHT` or `@WEIGHT,PHASE_WEIGHT` (the phase
+    """`iso5982`, `am-band`, `b1` (CONTROLLER.md bar B1 for the default controller designed on
+    the candidate, `ControllerBarTarget`), `keep:QUANTITY` (its response in the start set
+    `start`) or `QUANTITY=FILE.csv`, each optionally `@WEIGHT` or `@WEIGHT,PHASE_WEIGHT` (the phase
     residuals' weight relative to the modulus ones; default `phase_weight`)."""
     body, _, w = spec.rpartition("@") if "@" in spec else (spec, "", "")
     try:
@@ -408,11 +467,13 @@ def _parse_body(body: str, spec: str, start, weight: float) -> Target:
         return iso5982_target(weight)
     if body in ("am-band", "fairley-griffin"):
         return apparent_mass_band_target(weight)
+    if body == "b1":
+        return ControllerBarTarget(weight=weight)
     if body.startswith("keep:"):
         return keep_target(body[5:], start, weight)
     q, eq, path = body.partition("=")
     if not eq:
-        raise ValueError(f"target {spec!r}: expected iso5982, am-band, keep:QUANTITY or QUANTITY=FILE.csv "
+        raise ValueError(f"target {spec!r}: expected iso5982, am-band, b1, keep:QUANTITY or QUANTITY=FILE.csv "
                          f"(QUANTITY one of {', '.join(QUANTITIES)})")
     return csv_target(q, path, weight)
 
@@ -525,7 +586,7 @@ def fit(targets, names, start: dict | None = None, bounds: dict | None = None,
     x0 = np.array([start[n] for n in names]) / scale
     lb, ub = np.array(lo) / scale, np.array(hi) / scale
     x0 = np.clip(x0, lb, ub)
-    m_res = sum(2 * len(t.f) for t in targets)
+    m_res = sum(t.n_residuals for t in targets)
     counters = {"evaluations": 0, "rejected": 0}
 
     def residuals(x):
@@ -535,10 +596,10 @@ def fit(targets, names, start: dict | None = None, bounds: dict | None = None,
             counters["rejected"] += 1
             return np.full(m_res, REJECTED_RESIDUAL)
         model = LinearModel.from_params(p)
-        return np.concatenate([t.residuals(t.model_response(model)) for t in targets])
+        return np.concatenate([t.evaluate(model) for t in targets])
 
     model0 = LinearModel.from_params(start)
-    before = [t.deviation(t.model_response(model0)) for t in targets]
+    before = [t.misfit(model0) for t in targets]
     res = scipy.optimize.least_squares(residuals, x0, bounds=(lb, ub), method="trf",
                                        x_scale="jac", ftol=tol, xtol=tol, gtol=tol,
                                        max_nfev=max_nfev)
@@ -547,7 +608,7 @@ def fit(targets, names, start: dict | None = None, bounds: dict | None = None,
     if reason:
         raise RuntimeError(f"the fitted parameter set is invalid: {reason}")
     model = LinearModel.from_params(params)
-    after = [t.deviation(t.model_response(model)) for t in targets]
+    after = [t.misfit(model) for t in targets]
     se = standard_errors(res.jac, res.fun, res.active_mask) * scale
     return FitResult(names, start, params, res.x * scale, se, list(targets), before, after,
                      counters["evaluations"], counters["rejected"], bool(res.success), res.message,
@@ -628,11 +689,12 @@ def plot_fit(path, result: FitResult) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    n = len(result.targets)
+    curves = [t for t in result.targets if isinstance(t, Target)]
+    n = len(curves)
     fig, axes = plt.subplots(2, n, figsize=(5.2 * n, 6.4), squeeze=False, sharex="col")
     m0 = LinearModel.from_params(result.start)
     m1 = LinearModel.from_params(result.params)
-    for k, t in enumerate(result.targets):
+    for k, t in enumerate(curves):
         f = np.geomspace(t.f[0], t.f[-1], 300)
         tt = Target(t.name, t.quantity, f, normalise_at=t.normalise_at)
         g0, g1 = tt.model_response(m0), tt.model_response(m1)
