@@ -323,10 +323,13 @@ def test_controller_bar_b8_on_the_calibrated_occupant(controller_fmu):
     assert err < 1e-9
 
 
-@pytest.mark.xfail(strict=True, reason="issue 13: on the calibrated occupant (neck pivot and head "
-                   "centre moved rearwards by the fit) the pole-placement design amplifies the small "
-                   "vertical-to-fore-aft cross channels (zs -> x1, theta1, head_ax): B1 is not met")
+@pytest.mark.xfail(strict=True, reason="issue 13: on the calibrated occupant the two vertical modes "
+                   "(trunk 6.64 Hz, viscera 7.02 Hz) nearly coincide; the modal placement then needs a large "
+                   "gain whose zs feed-forward (Kp z1 column: Fx -3.95e4, My +2.0e4) drives the fore-aft "
+                   "channels (zs -> x1, theta1, head_ax): B1 is not met")
 def test_controller_bar_b1_on_the_calibrated_occupant(controller_fmu):
+    """CONTROLLER.md bar B1 with the gain the controller FMU designs on the preset: every one of
+    the 21 transmissibility peaks >= 2 dB lower closed loop than open loop."""
     lti, K = _calibrated_design(controller_fmu)
     change, ol, cl = rl.peak_changes_db(lti, K, rl.band(2001))
     print("B1 on the calibrated occupant, peak change closed vs open loop [dB], 0.2-20 Hz:")
@@ -335,3 +338,34 @@ def test_controller_bar_b1_on_the_calibrated_occupant(controller_fmu):
         print(f"{out:>8}: " + "  ".join(f"{change[i, j]:+7.2f}" for j in range(3)))
     print(f"worst B1 channel {change.max():+.2f} dB")
     assert change.max() <= -2.0
+
+
+def test_python_design_rule_equals_the_controller_fmu_on_the_calibrated_occupant(controller_fmu):
+    """seatvib.design (used by the fit's b1 target) designs the gain the controller FMU reports."""
+    from seatvib import design
+
+    lti, K = _calibrated_design(controller_fmu)
+    K_py = design.rule_gain(LinearModel.from_params(read_ssv(PRESET)))
+    err = np.linalg.norm(K_py - K) / np.linalg.norm(K)
+    print(f"|K_design - K_fmu| / |K_fmu| = {err:.2e}")
+    assert err < 1e-8
+    ch = design.b1_changes(LinearModel.from_params(read_ssv(PRESET)), f=rl.band(2001))
+    ref, _, _ = rl.peak_changes_db(lti, K, rl.band(2001))
+    assert np.abs(ch - ref).max() < 1e-9
+
+
+# the first calibration (commit 4658d63): every response target met, B1 failed on 6 channels
+FIRST_CALIBRATION = {"kz": 79141.245, "cz": 1887.98, "kv": 14216.95, "cv": 145.407, "kh": 45.6434,
+                     "ch": 1.42605, "nx": -0.0546737, "hx": -0.0930495, "head_point_x": 0.113172}
+
+
+def test_b1_target_is_zero_when_met_and_penalises_a_failing_occupant():
+    t = F.ControllerBarTarget()
+    good = LinearModel.from_params(F.default_params())
+    assert np.all(t.evaluate(good) == 0.0) and t.misfit(good)["rms_modulus"] == 0.0
+    bad = LinearModel.from_params({**F.default_params(), **FIRST_CALIBRATION})
+    m = t.misfit(bad)
+    print(m)
+    assert m["worst_change_dB"] == pytest.approx(17.9, abs=0.2)
+    assert np.count_nonzero(t.evaluate(bad)) >= 6
+    assert isinstance(F.parse_target("b1@3"), F.ControllerBarTarget)
