@@ -226,7 +226,8 @@ def cmd_fit(args) -> int:
         plant, _ = __import__("seatvib.cosim", fromlist=["x"]).plant_and_controller(args.fmu_dir)
         validator = F.FmuValidator(plant)
     try:
-        res = F.fit(targets, names, start=start, bounds=bounds, validator=validator)
+        res = F.fit(targets, names, start=start, bounds=bounds, validator=validator,
+                    max_nfev=args.max_nfev, tol=args.tol)
     except ValueError as e:
         raise SystemExit(f"seatvib fit: {e}") from None
     finally:
@@ -349,6 +350,7 @@ def parser() -> argparse.ArgumentParser:
                    help="comma-separated parameters to fit (any of the 26 model parameters, head_point_x, head_point_z)")
     p.add_argument("--target", action="append", metavar="SPEC",
                    help="iso5982, am-band, b1 (CONTROLLER.md bar B1 of the default controller designed on the candidate), "
+                        "two-peaks[:QUANTITY] (two local peaks below 3 Hz, default apparent_mass_x), "
                         "keep:QUANTITY or QUANTITY=FILE.csv, each optionally @WEIGHT[,PHASE_WEIGHT] "
                         "(repeatable; default iso5982 and am-band). QUANTITY: apparent_mass_z, apparent_mass_x, "
                         "transmissibility_head_z, transmissibility_head_x, transmissibility_head_pitch, "
@@ -361,6 +363,8 @@ def parser() -> argparse.ArgumentParser:
                    help="check each candidate with the plant's validation rules in Python (default) or by "
                         "initialising the plant FMU with it")
     p.add_argument("--out", default="build/fit/fit", help="output path without suffix (default build/fit/fit)")
+    p.add_argument("--max-nfev", type=int, default=2000, help="at most this many optimiser evaluations (default 2000)")
+    p.add_argument("--tol", type=float, default=1e-12, help="ftol = xtol = gtol of least_squares (default 1e-12)")
     p.add_argument("--name", help="name of the .ssv parameter set (default: the --out file name)")
     p.set_defaults(fn=cmd_fit)
     return ap

@@ -19,6 +19,8 @@ Targets
 * ``b1``: bar B1 of CONTROLLER.md for the default controller designed on the candidate (every
   one of the 21 closed-loop transmissibility peaks at least 2 dB, plus a margin, below the
   open-loop one; `ControllerBarTarget`, `seatvib.design`): zero residual when met;
+* ``two-peaks[:QUANTITY]``: QUANTITY (default apparent_mass_x) keeps two local peaks below
+  3 Hz, the second at least 1 % above the dips beside it (`TwoPeaksTarget`);
 * ``QUANTITY=FILE.csv``: a user's measurement, columns ``frequency_hz,modulus,phase_deg``
   (a header line with these names, then one row per frequency, increasing, > 0), modulus in SI
   units, for one of `QUANTITIES`.
@@ -352,6 +354,56 @@ class ControllerBarTarget:
                 "rms_phase_deg": float("nan"), "worst_change_dB": worst}
 
 
+@dataclass
+class TwoPeaksTarget:
+    """``two-peaks:QUANTITY`` (default apparent_mass_x): the modulus of QUANTITY must have two
+    local peaks in ``band`` (default 0.3-3 Hz), the second at least ``margin`` (relative) above
+    the dip on either side of it. The prominence of the second peak is the largest, over
+    frequencies b after the highest peak, of min(rise to b from the lowest point since the
+    highest peak, fall from b to the lowest point after b) / |G(b)|. Residual:
+    sqrt(weight) * max(0, margin - prominence) (zero when met); its misfit's ``rms_modulus``
+    is that shortfall, ``prominence`` and ``second_peak_Hz`` the values."""
+
+    quantity: str = "apparent_mass_x"
+    weight: float = 1.0
+    margin: float = 0.01
+    band: tuple = (0.3, 3.0)
+    n: int = 300
+    phase_weight: float = 0.0
+    normalise_at: float | None = None
+
+    n_residuals = 1
+
+    @property
+    def name(self) -> str:
+        return f"two-peaks:{self.quantity}"
+
+    @property
+    def f(self) -> np.ndarray:
+        return np.geomspace(self.band[0], self.band[1], self.n)
+
+    def prominence(self, model: LinearModel) -> tuple[float, float]:
+        f = self.f
+        g = np.abs(response(model, self.quantity, f))
+        i1 = int(np.argmax(g))
+        if i1 >= len(g) - 2:
+            return 0.0, float("nan")
+        run_min = np.minimum.accumulate(g[i1:])[1:-1]           # lowest since the highest peak
+        after_min = np.minimum.accumulate(g[::-1])[::-1][i1 + 1:-1]  # lowest from b on
+        gb = g[i1 + 1:-1]
+        v = np.minimum(gb - run_min, gb - after_min) / gb
+        k = int(np.argmax(v))
+        return float(v[k]), float(f[i1 + 1 + k])
+
+    def evaluate(self, model: LinearModel) -> np.ndarray:
+        return np.array([math.sqrt(self.weight) * max(0.0, self.margin - self.prominence(model)[0])])
+
+    def misfit(self, model: LinearModel) -> dict:
+        pr, fb = self.prominence(model)
+        return {"rms_modulus": max(0.0, self.margin - pr), "rms_relative": float("nan"),
+                "rms_phase_deg": float("nan"), "prominence": pr, "second_peak_Hz": fb}
+
+
 class CsvError(ValueError):
     """A measurement file seatvib fit cannot use; the message names the file and line."""
 
@@ -458,7 +510,8 @@ def parse_target(spec: str, start: dict | None = None, phase_weight: float = 1.0
     if len(ws) > 2 or weight <= 0 or pw < 0 or not math.isfinite(weight + pw):
         raise ValueError(f"target {spec!r}: weight must be > 0 and the phase weight >= 0")
     t = _parse_body(body, spec, start, weight)
-    t.phase_weight = pw
+    if isinstance(t, Target):
+        t.phase_weight = pw
     return t
 
 
@@ -469,6 +522,11 @@ def _parse_body(body: str, spec: str, start, weight: float) -> Target:
         return apparent_mass_band_target(weight)
     if body == "b1":
         return ControllerBarTarget(weight=weight)
+    if body.startswith("two-peaks"):
+        q = body.partition(":")[2] or "apparent_mass_x"
+        if q not in QUANTITIES:
+            raise ValueError(f"target {spec!r}: unknown quantity {q!r}; one of {', '.join(QUANTITIES)}")
+        return TwoPeaksTarget(quantity=q, weight=weight)
     if body.startswith("keep:"):
         return keep_target(body[5:], start, weight)
     q, eq, path = body.partition("=")
