@@ -283,6 +283,28 @@ def test_preset_targets_through_the_fmu(plant_fmu):
     assert np.max(np.abs(h - an) / an) < 0.01
 
 
+def _local_peaks(f, v):
+    return [(f[i], v[i]) for i in range(1, len(v) - 1) if v[i] > v[i - 1] and v[i] >= v[i + 1]]
+
+
+def test_preset_fore_aft_apparent_mass_two_peaks_through_the_fmu(plant_fmu):
+    """The fore-aft apparent mass |seat_Fx / seat_ax| measured in the plant FMU (fore-aft
+    multisine, 0.05 Hz lines 0.3-3 Hz) has two local peaks below 3 Hz, as the SPEC default has."""
+    p = read_ssv(PRESET)
+    freqs = np.arange(6, 61) / 20.0
+    m = cosim.measure_frf(plant_fmu, 0, freqs, 1e-3, plant_params=p, period=20.0)
+    am = np.abs(m["seat_Fx"]) / (2 * math.pi * m.f) ** 2
+    peaks = _local_peaks(m.f, am)
+    print("fore-aft apparent-mass peaks below 3 Hz through the FMU:", [(round(f, 2), round(v, 1)) for f, v in peaks])
+    an = np.abs(F.response(LinearModel.from_params(p), "apparent_mass_x", m.f))
+    assert np.max(np.abs(am - an) / an) < 0.01
+    assert len(peaks) >= 2 and all(f < 3.0 for f, _ in peaks)
+    # the second is a real peak: at least 1 % above the dip before it
+    (f1, v1), (f2, v2) = peaks[:2]
+    dip = am[(m.f > f1) & (m.f < f2)].min()
+    assert v2 >= 1.01 * dip
+
+
 def test_default_head_outputs_unchanged_through_the_fmu(plant_fmu):
     """head_point_x = head_point_z = 0 (the start values) gives exactly the head-centre output."""
     from fmpy import simulate_fmu
@@ -323,10 +345,6 @@ def test_controller_bar_b8_on_the_calibrated_occupant(controller_fmu):
     assert err < 1e-9
 
 
-@pytest.mark.xfail(strict=True, reason="issue 13: on the calibrated occupant the two vertical modes "
-                   "(trunk 6.64 Hz, viscera 7.02 Hz) nearly coincide; the modal placement then needs a large "
-                   "gain whose zs feed-forward (Kp z1 column: Fx -3.95e4, My +2.0e4) drives the fore-aft "
-                   "channels (zs -> x1, theta1, head_ax): B1 is not met")
 def test_controller_bar_b1_on_the_calibrated_occupant(controller_fmu):
     """CONTROLLER.md bar B1 with the gain the controller FMU designs on the preset: every one of
     the 21 transmissibility peaks >= 2 dB lower closed loop than open loop."""
@@ -352,6 +370,29 @@ def test_python_design_rule_equals_the_controller_fmu_on_the_calibrated_occupant
     ch = design.b1_changes(LinearModel.from_params(read_ssv(PRESET)), f=rl.band(2001))
     ref, _, _ = rl.peak_changes_db(lti, K, rl.band(2001))
     assert np.abs(ch - ref).max() < 1e-9
+
+
+def test_preset_geometry_is_plausible():
+    """The calibrated occupant stays near the SPEC adult: stiffnesses and dampers within 30 %,
+    body geometry within 4 cm, the head measurement point within 10 cm of the head centre G2."""
+    p, d = read_ssv(PRESET), F.default_params()
+    for k in ("kx", "kz", "ktheta", "kh", "kv", "cx", "cz", "ctheta", "ch", "cv"):
+        assert abs(p[k] / d[k] - 1) <= 0.30 + 1e-9, k
+    for k in ("m1", "m2", "m3", "J1", "J2", "ex", "ez", "g"):
+        assert p[k] == d[k], k
+    for k in ("d1x", "d1z", "nx", "nz", "hx", "hz", "vx", "vz"):
+        assert abs(p[k] - d[k]) <= 0.04 + 1e-9, k
+    assert math.hypot(p["head_point_x"], p["head_point_z"]) <= 0.10
+
+
+def test_fit_two_peaks_target():
+    t = F.parse_target("two-peaks@5")
+    assert isinstance(t, F.TwoPeaksTarget) and t.weight == 5
+    good = LinearModel.from_params(read_ssv(PRESET))
+    assert t.evaluate(good)[0] == 0.0 and t.misfit(good)["prominence"] >= 0.01
+    # the SPEC default's second fore-aft peak is a shallow one (prominence below the 1 % margin)
+    pr, f2 = t.prominence(LinearModel.from_params(F.default_params()))
+    assert 0 < pr < 0.01 and 2.0 < f2 < 2.3
 
 
 # the first calibration (commit 4658d63): every response target met, B1 failed on 6 channels
