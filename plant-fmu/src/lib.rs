@@ -12,7 +12,8 @@ use seatvib_fmi2::{
     Variable as Var,
 };
 use seatvib_model::{
-    InputVec, LinearModel, Params, PlantSimulator, Vec10, Vec5, N_PARAMS, PARAMETERS,
+    HeadPoint, InputVec, LinearModel, Params, PlantSimulator, Vec10, Vec5, HEAD_POINT_PARAMETERS,
+    N_PARAMS, PARAMETERS,
 };
 
 /// Names, units, display units and descriptions of the nine inputs, in the order of the
@@ -111,6 +112,9 @@ pub struct PlantVars {
     /// The first of the twenty outputs, declared as one block: positions (5), rates (5),
     /// accelerations (5), head_ax, head_az, seat loads (3).
     outputs: usize,
+    /// The two head-point parameters ([`HEAD_POINT_PARAMETERS`]), declared after the outputs
+    /// so that every other value reference is what it was before they existed.
+    head_point: usize,
 }
 
 /// Number of outputs (one block of value references, see [`PlantVars`]).
@@ -120,6 +124,8 @@ const N_OUTPUTS: usize = 20;
 #[derive(Clone, Debug)]
 pub struct Plant {
     sim: PlantSimulator,
+    /// Where on the head `head_ax`, `head_az` are taken (default: the centre G2).
+    head_point: HeadPoint,
 }
 
 fn rate_unit(unit: &str) -> &'static str {
@@ -152,7 +158,9 @@ impl Plant {
     #[inline]
     fn write_outputs_with(&self, vars: &PlantVars, values: &mut [f64], v: &InputVec, qdd: &Vec5) {
         let x = &self.sim.x;
-        let (head_ax, head_az) = self.sim.head_acceleration(qdd);
+        let (head_ax, head_az) = self
+            .head_point
+            .acceleration(self.sim.head_acceleration(qdd), qdd);
         let loads = self.sim.seat_loads(v);
         let out = &mut values[vars.outputs..vars.outputs + N_OUTPUTS];
         out[..10].copy_from_slice(x.as_slice());
@@ -240,13 +248,15 @@ impl Model for Plant {
             },
             // Accelerations: the lower rows of A and B.
             10..=14 => state_row(output - 5),
-            // head_ax = x1'' + nz theta1'' + hz theta2'', head_az = z1'' - nx theta1'' - hx theta2''.
+            // head_ax = x1'' + nz theta1'' + (hz + head_point_z) theta2'',
+            // head_az = z1'' - nx theta1'' - (hx + head_point_x) theta2'' (G2 plus HeadPoint).
             15 | 16 => {
                 let p = &m.params;
+                let point = &self.head_point;
                 let w = if output == 15 {
-                    [(5, 1.0), (7, p.nz), (8, p.hz)]
+                    [(5, 1.0), (7, p.nz), (8, p.hz + point.z)]
                 } else {
-                    [(6, 1.0), (7, -p.nx), (8, -p.hx)]
+                    [(6, 1.0), (7, -p.nx), (8, -p.hx - point.x)]
                 };
                 let mut sum = 0.0;
                 for (row, c) in w {
@@ -316,7 +326,8 @@ impl Model for Plant {
             Var::output(
                 "head_ax",
                 Some("m/s2"),
-                "Absolute fore-and-aft acceleration of the head centre G2 (linearised)",
+                "Absolute fore-and-aft acceleration of the head point (linearised; G2 unless \
+                 head_point_x, head_point_z move it)",
             )
             .with_display_unit("g")
             .with_dependencies(&all_inputs),
@@ -325,7 +336,8 @@ impl Model for Plant {
             Var::output(
                 "head_az",
                 Some("m/s2"),
-                "Absolute vertical acceleration of the head centre G2 (linearised, without g)",
+                "Absolute vertical acceleration of the head point (linearised, without g; G2 \
+                 unless head_point_x, head_point_z move it)",
             )
             .with_display_unit("g")
             .with_dependencies(&all_inputs),
@@ -366,10 +378,16 @@ impl Model for Plant {
                 && t.len() == positions + N_OUTPUTS,
             "the plant's outputs must be declared as one block"
         );
+        let head_point = t.add_all(
+            HEAD_POINT_PARAMETERS
+                .iter()
+                .map(|p| Var::parameter(p.name, p.default, p.unit, p.description)),
+        );
         PlantVars {
             params,
             inputs,
             outputs: positions,
+            head_point,
         }
     }
 
@@ -378,8 +396,11 @@ impl Model for Plant {
         array.copy_from_slice(&values[vars.params..vars.params + N_PARAMS]);
         let params = Params::from_array(&array);
         let model = LinearModel::new(&params).map_err(|e| e.to_string())?;
+        let mut offsets = [0.0; 2];
+        offsets.copy_from_slice(&values[vars.head_point..vars.head_point + 2]);
         let plant = Plant {
             sim: PlantSimulator::new(model),
+            head_point: HeadPoint::from_array(&offsets)?,
         };
         let v = Self::input_vector(vars, values);
         plant.write_outputs(vars, values, &v);
@@ -464,7 +485,7 @@ seatvib_fmi2::export_fmu!(Plant);
 /// and the conventions a user needs.
 pub fn documentation_html() -> String {
     let mut rows = String::new();
-    for p in PARAMETERS.iter() {
+    for p in PARAMETERS.iter().chain(HEAD_POINT_PARAMETERS.iter()) {
         rows.push_str(&format!(
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             p.name,
@@ -491,7 +512,12 @@ pub fn documentation_html() -> String {
          checked: finite, positive masses, inertias, springs and dampers, a unit viscera \
          axis, and open-loop stability (ktheta + kh &gt; g Sx and kh &gt; g m2 hz). A refused \
          set returns fmi2Error with a message naming the parameter; the instance stays in \
-         initialization mode so the value can be corrected.</p>\n"
+         initialization mode so the value can be corrected.</p>\n\
+         <h2>Head measurement point</h2><p>head_ax and head_az are the accelerations of a \
+         point at head_point_x (forward), head_point_z (upward) from the head centre G2 along \
+         the head axes, e.g. a bite bar; both default to 0 (G2), which changes nothing. They \
+         change no dynamics. A calibrated set (presets/iso5982-mean.ssv) moves the point to \
+         match ISO 5982 seat-to-head transmissibility.</p>\n"
     )
 }
 

@@ -60,8 +60,9 @@ def test_fmpy_cvode_model_exchange_equals_the_exact_response(plant_fmu, referenc
 class _ME:
     """A direct fmpy FMU2Model instance in continuous-time mode."""
 
-    def __init__(self, unzipdir: str, md):
+    def __init__(self, unzipdir: str, md, parameters: dict | None = None):
         self.md = md
+        self.parameters = dict(parameters or {})
         self.fmu = FMU2Model(
             guid=md.guid,
             unzipDirectory=unzipdir,
@@ -70,11 +71,13 @@ class _ME:
         )
         self.fmu.instantiate()
         self.fmu.setupExperiment(startTime=0.0)
+        vr = {v.name: v.valueReference for v in md.modelVariables}
+        for name, value in (parameters or {}).items():
+            self.fmu.setReal([vr[name]], [value])
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
         self.fmu.newDiscreteStates()
         self.fmu.enterContinuousTimeMode()
-        vr = {v.name: v.valueReference for v in md.modelVariables}
         self.vr = vr
         self.in_vr = [vr[n] for n in INPUTS]
         self.nx = len(md.derivatives)
@@ -142,17 +145,20 @@ def test_cs_and_me_agree_with_held_inputs(plant_dir, plant_md):
 # ---- directional derivatives ---------------------------------------------------------------
 
 
-def _output_matrices(reference):
+def _output_matrices(reference, head_point: dict | None = None):
     """C, D of the plant's outputs over x = [q; q'] and v = INPUTS, from SPEC's equations with
-    the reference parameters (rows in OUTPUTS order)."""
+    the reference parameters (rows in OUTPUTS order); `head_point` holds head_point_x/z when the
+    head output point is off G2."""
+    head_point = head_point or {}
     A, B, p = reference.A, reference.B, reference.p
     C = np.zeros((len(OUTPUTS), 10))
     D = np.zeros((len(OUTPUTS), 9))
     C[:10] = np.eye(10)
     C[10:15], D[10:15] = A[5:], B[5:]
     head = {
-        "head_ax": [(0, 1.0), (2, p["nz"]), (3, p["hz"])],
-        "head_az": [(1, 1.0), (2, -p["nx"]), (3, -p["hx"])],
+        # G2 plus the head point (head axes): z adds fore-aft, x subtracts vertically.
+        "head_ax": [(0, 1.0), (2, p["nz"]), (3, p["hz"] + head_point.get("head_point_z", 0.0))],
+        "head_az": [(1, 1.0), (2, -p["nx"]), (3, -p["hx"] - head_point.get("head_point_x", 0.0))],
     }
     for name, terms in head.items():
         r = OUTPUTS.index(name)
@@ -175,9 +181,13 @@ def _jacobian(fmu, unknowns, knowns):
     return J
 
 
-@pytest.fixture
-def me_plant(plant_dir, plant_md):
-    me = _ME(plant_dir, plant_md)
+# The head output point at G2 (default) and off it (the calibrated preset moves it ~7 cm).
+HEAD_POINTS = [{}, {"head_point_x": 0.08, "head_point_z": -0.05}]
+
+
+@pytest.fixture(params=HEAD_POINTS, ids=["head-at-G2", "head-point-offset"])
+def me_plant(request, plant_dir, plant_md):
+    me = _ME(plant_dir, plant_md, request.param)
     rng = np.random.default_rng(3)
     me.set_states(rng.standard_normal(10) * 1e-2)
     me.fmu.setReal(me.in_vr, list(rng.standard_normal(9) * 1e-2))
@@ -191,7 +201,7 @@ def test_directional_derivatives_equal_the_reference_matrices(me_plant, plant_md
     inputs = [vr[n] for n in INPUTS]
     ders = [d.variable.valueReference for d in md.derivatives]
     outs = [vr[n] for n in OUTPUTS]
-    C, D = _output_matrices(reference)
+    C, D = _output_matrices(reference, me_plant.parameters)
     checks = {
         "A": (_jacobian(me_plant.fmu, ders, states), reference.A),
         "B": (_jacobian(me_plant.fmu, ders, inputs), reference.B),
