@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs what building and testing seatvib needs on a fresh Debian machine that has Rust and
 # CPython 3.11: the Debian packages (libclang-dev, for the `fmi` crate's bindgen) and a Python
-# virtual environment at .venv with the exact pins of scripts/requirements.txt.
-# Idempotent: apt runs only for missing packages, pip only when requirements.txt changed.
+# virtual environment at .venv with the exact pins of scripts/requirements.txt, plus the portable
+# build's toolchain of scripts/requirements-build.txt (zig from the `ziglang` wheel and
+# cargo-zigbuild, both hash-pinned; .venv/bin/cargo-zigbuild, `.venv/bin/python -m ziglang`).
+# Idempotent: apt runs only for missing packages, pip only when a requirements file changed.
 # Environment: PYTHON (default: python3.11, else python3).
 set -euo pipefail
 
@@ -35,6 +37,7 @@ fi
 
 # --- Python virtual environment --------------------------------------------------------------
 REQ="$ROOT/scripts/requirements.txt"
+REQ_BUILD="$ROOT/scripts/requirements-build.txt"
 VENV="$ROOT/.venv"
 STAMP="$VENV/.requirements.sha256"
 
@@ -46,7 +49,7 @@ else
     py=python3
 fi
 
-want="$(cat "$REQ" "$ROOT/scripts/pyproject.toml" | sha256sum | cut -d' ' -f1)"
+want="$(cat "$REQ" "$REQ_BUILD" "$ROOT/scripts/pyproject.toml" | sha256sum | cut -d' ' -f1)"
 have="$(cat "$STAMP" 2>/dev/null || true)"
 if [ -x "$VENV/bin/python" ] && [ "$want" = "$have" ]; then
     log "venv up to date: $VENV"
@@ -59,6 +62,9 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 log "installing $REQ into $VENV"
 "$VENV/bin/python" -m pip install --disable-pip-version-check --no-input -q -r "$REQ"
+log "installing $REQ_BUILD (zig, cargo-zigbuild) into $VENV"
+"$VENV/bin/python" -m pip install --disable-pip-version-check --no-input -q --require-hashes \
+    --only-binary :all: -r "$REQ_BUILD"
 # The project's own Python front (scripts/seatvib, the `seatvib` command), editable.
 "$VENV/bin/python" -m pip install --disable-pip-version-check --no-input -q --no-deps --no-build-isolation -e "$ROOT/scripts"
 # libcosimpy ships a prebuilt libcosimc.so: check that it loads and runs here.
@@ -69,5 +75,7 @@ ex = CosimExecution.from_step_size(1_000_000)
 assert ex.num_slaves() == 0
 print(f"[setup] fmpy {fmpy.__version__}, numpy {numpy.__version__}, scipy {scipy.__version__}, libcosimpy OK")
 PY
+# The portable toolchain runs offline here: zig and cargo-zigbuild report their versions.
+log "zig $("$VENV/bin/python" -m ziglang version), $("$VENV/bin/cargo-zigbuild" --version)"
 echo "$want" >"$STAMP"
 log "venv ready: $VENV"
