@@ -6,9 +6,31 @@ fmpy.
 
 from __future__ import annotations
 
-PLANT_ID = "SeatedBody5DOF"
-CONTROLLER_ID = "PolePlacementController"
-VEHICLES = {"quarter": "QuarterCarSeat", "half": "HalfCarSeat"}
+from pathlib import Path
+
+
+def _shipped_fmus() -> list[tuple[str, str, str]]:
+    """(model identifier, cargo package, role) of every shipped FMU, from
+    modelDescription/fmus.txt: the one list of FMUs (the Rust packager and scripts/build_fmus.sh
+    read it too)."""
+    path = Path(__file__).resolve().parents[2] / "modelDescription" / "fmus.txt"
+    rows = []
+    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        line = line.strip()
+        if not line or line.startswith("#"):
+            continue
+        fields = line.split()
+        if len(fields) != 3:
+            raise ValueError(f"{path}:{n}: expected '<ModelIdentifier> <cargo package> <role>'")
+        rows.append((fields[0], fields[1], fields[2]))
+    return rows
+
+
+SHIPPED = _shipped_fmus()
+FMU_IDS = tuple(fid for fid, _, _ in SHIPPED)
+PLANT_ID = next(fid for fid, _, role in SHIPPED if role == "plant")
+CONTROLLER_ID = next(fid for fid, _, role in SHIPPED if role == "controller")
+VEHICLES = {role.split(":", 1)[1]: fid for fid, _, role in SHIPPED if role.startswith("vehicle:")}
 
 # ---- the plant, SeatedBody5DOF ----------------------------------------------------------------
 # its 26 parameters, in the order of its modelDescription (and of reference.json's parameters)
