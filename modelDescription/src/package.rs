@@ -1,6 +1,8 @@
-//! Assembles a `.fmu` archive: a zip (deflate, `/` separators, no top folder) holding
-//! `modelDescription.xml`, `binaries/linux64/<modelIdentifier>.so` and
-//! `documentation/index.html`.
+//! Assembles a `.fmu` archive: a zip (deflate, `/` separators, no top folder, entries sorted by
+//! name, every entry stamped with one given time) holding `modelDescription.xml`,
+//! `binaries/linux64/<modelIdentifier>.so`, optionally binaries of other platforms built
+//! elsewhere (`binaries/<platform>/<modelIdentifier>.<dll|dylib|so>`, see [`AddedBinary`]) and
+//! `documentation/index.html`. The same inputs give the same bytes.
 
 use std::fs;
 use std::io::Write as _;
@@ -85,16 +87,159 @@ fn check_shared_object(path: &Path, bytes: &[u8]) -> Result<(), String> {
     Ok(())
 }
 
-/// Writes `<out_dir>/<modelIdentifier>.fmu` and returns its path.
-///
-/// `lib` is the shared library cargo built for the FMU crate (`target/release/lib<crate>.so`);
-/// it is stored as `binaries/linux64/<modelIdentifier>.so`. `unix_time` stamps both the XML's
-/// `generationDateAndTime` and the zip entries. The archive is written to a temporary file
-/// beside the target and renamed, so a failed run never leaves a truncated `.fmu`.
+/// The FMI 2.0 platform folders `binaries/<platform>/` a binary built elsewhere may go into,
+/// with the file extension of the binary there. linux64 is the `--lib` of the package itself.
+pub const OTHER_PLATFORMS: &[(&str, &str)] =
+    &[("win64", "dll"), ("win32", "dll"), ("darwin64", "dylib")];
+
+/// A binary of another platform, built elsewhere, to add to the archive
+/// (`seatvib-fmu package ... --add-binary <platform>=<path>`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct AddedBinary {
+    /// FMI 2.0 platform folder: one of [`OTHER_PLATFORMS`].
+    pub platform: String,
+    /// The file to add (stored as `binaries/<platform>/<modelIdentifier>.<ext>`).
+    pub path: PathBuf,
+}
+
+impl AddedBinary {
+    /// Parses `<platform>=<path>`, refusing an unknown platform.
+    pub fn parse(spec: &str) -> Result<Self, String> {
+        let (platform, path) = spec.split_once('=').ok_or_else(|| {
+            format!(
+                "--add-binary {spec:?}: expected <platform>=<path>, e.g. win64=build/win64/X.dll"
+            )
+        })?;
+        extension_of(platform)?;
+        if path.is_empty() {
+            return Err(format!("--add-binary {spec:?}: the path is empty"));
+        }
+        Ok(Self {
+            platform: platform.to_string(),
+            path: PathBuf::from(path),
+        })
+    }
+}
+
+/// The file extension of a binary in `binaries/<platform>/`, or a message naming the known
+/// platforms.
+fn extension_of(platform: &str) -> Result<&'static str, String> {
+    if platform == PLATFORM {
+        return Err(format!(
+            "--add-binary {PLATFORM}: the {PLATFORM} binary is the package's --lib; \
+             --add-binary takes another platform: {}",
+            platform_names()
+        ));
+    }
+    OTHER_PLATFORMS
+        .iter()
+        .find(|(p, _)| *p == platform)
+        .map(|(_, ext)| *ext)
+        .ok_or_else(|| {
+            format!(
+                "unknown platform {platform:?} for --add-binary; FMI 2.0 platform folders \
+                 accepted: {}",
+                platform_names()
+            )
+        })
+}
+
+fn platform_names() -> String {
+    OTHER_PLATFORMS
+        .iter()
+        .map(|(p, _)| *p)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Checks that `bytes` are a binary of `platform`: a PE image of the right machine (x86-64 for
+/// win64, i386 for win32) or a 64-bit (or universal) Mach-O file for darwin64.
+fn check_platform_binary(platform: &str, path: &Path, bytes: &[u8]) -> Result<(), String> {
+    let kind = binary_kind(bytes);
+    let want = match platform {
+        "win64" => "PE x86-64",
+        "win32" => "PE i386",
+        "darwin64" => "Mach-O 64-bit",
+        other => return Err(format!("unknown platform {other:?}")),
+    };
+    let ok = match platform {
+        "darwin64" => kind == "Mach-O 64-bit" || kind == "Mach-O universal",
+        _ => kind == want,
+    };
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "--add-binary {platform}={}: the file is {kind}, but binaries/{platform}/ needs a {want} \
+             library",
+            path.display()
+        ))
+    }
+}
+
+/// What kind of binary `bytes` are, by their header (for messages and the platform check).
+fn binary_kind(bytes: &[u8]) -> &'static str {
+    let u16_at = |o: usize| {
+        bytes
+            .get(o..o + 2)
+            .map(|b| u16::from_le_bytes([b[0], b[1]]))
+    };
+    let u32_at = |o: usize| {
+        bytes
+            .get(o..o + 4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    };
+    if bytes.starts_with(b"\x7fELF") {
+        return "an ELF file";
+    }
+    if bytes.starts_with(b"MZ") {
+        let Some(pe) = u32_at(0x3c).map(|o| o as usize) else {
+            return "a truncated MZ file";
+        };
+        if bytes.get(pe..pe + 4) != Some(b"PE\0\0") {
+            return "an MZ file without a PE header";
+        }
+        return match u16_at(pe + 4) {
+            Some(0x8664) => "PE x86-64",
+            Some(0x014c) => "PE i386",
+            Some(0xaa64) => "PE arm64",
+            _ => "a PE file of another machine",
+        };
+    }
+    match bytes.get(0..4) {
+        Some([0xcf, 0xfa, 0xed, 0xfe]) => "Mach-O 64-bit",
+        Some([0xce, 0xfa, 0xed, 0xfe]) => "Mach-O 32-bit",
+        Some([0xca, 0xfe, 0xba, 0xbe]) => "Mach-O universal",
+        _ => "not a PE, Mach-O or ELF binary",
+    }
+}
+
+/// Writes `<out_dir>/<modelIdentifier>.fmu` and returns its path (no binaries of other
+/// platforms: [`write_fmu_with`] with none).
 pub fn write_fmu(
     desc: &Description,
     extra_html: &str,
     lib: &Path,
+    out_dir: &Path,
+    unix_time: i64,
+) -> Result<PathBuf, String> {
+    write_fmu_with(desc, extra_html, lib, &[], out_dir, unix_time)
+}
+
+/// Writes `<out_dir>/<modelIdentifier>.fmu` and returns its path.
+///
+/// `lib` is the shared library cargo built for the FMU crate (`target/release/lib<crate>.so`);
+/// it is stored as `binaries/linux64/<modelIdentifier>.so`. `added` are binaries of other
+/// platforms built elsewhere, each checked to be a library of its platform and stored as
+/// `binaries/<platform>/<modelIdentifier>.<ext>`; they change nothing else (the
+/// modelDescription.xml is the same bytes). `unix_time` stamps both the XML's
+/// `generationDateAndTime` and the zip entries. The archive is written to a temporary file
+/// beside the target and renamed, so a failed run never leaves a truncated `.fmu`.
+pub fn write_fmu_with(
+    desc: &Description,
+    extra_html: &str,
+    lib: &Path,
+    added: &[AddedBinary],
     out_dir: &Path,
     unix_time: i64,
 ) -> Result<PathBuf, String> {
@@ -108,10 +253,32 @@ pub fn write_fmu(
     let html = crate::documentation(desc, extra_html);
     let so = fs::read(lib).map_err(|e| format!("cannot read library {}: {e}", lib.display()))?;
     check_shared_object(lib, &so)?;
+    let id = desc.info.model_identifier;
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
+        ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
+        (format!("binaries/{PLATFORM}/{id}.so"), so, 0o755),
+        ("documentation/index.html".into(), html.into_bytes(), 0o644),
+    ];
+    for a in added {
+        let ext = extension_of(&a.platform)?;
+        let bytes = fs::read(&a.path).map_err(|e| {
+            format!(
+                "--add-binary {}={}: cannot read: {e}",
+                a.platform,
+                a.path.display()
+            )
+        })?;
+        check_platform_binary(&a.platform, &a.path, &bytes)?;
+        let name = format!("binaries/{}/{id}.{ext}", a.platform);
+        if entries.iter().any(|(n, _, _)| *n == name) {
+            return Err(format!("--add-binary {}: given twice", a.platform));
+        }
+        entries.push((name, bytes, 0o755));
+    }
+    entries.sort_by(|a, b| a.0.cmp(&b.0));
 
     fs::create_dir_all(out_dir)
         .map_err(|e| format!("cannot create output folder {}: {e}", out_dir.display()))?;
-    let id = desc.info.model_identifier;
     let target = out_dir.join(format!("{id}.fmu"));
     let tmp = out_dir.join(format!(".{id}.fmu.tmp"));
 
@@ -129,11 +296,6 @@ pub fn write_fmu(
         .compression_method(CompressionMethod::Deflated)
         .last_modified_time(stamp);
 
-    let entries: [(String, &[u8], u32); 3] = [
-        ("modelDescription.xml".into(), xml.as_bytes(), 0o644),
-        (format!("binaries/{PLATFORM}/{id}.so"), &so, 0o755),
-        ("documentation/index.html".into(), html.as_bytes(), 0o644),
-    ];
     let result = (|| -> Result<(), String> {
         let file =
             fs::File::create(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
@@ -141,7 +303,7 @@ pub fn write_fmu(
         for (name, bytes, mode) in entries {
             zip.start_file(name.as_str(), opts.unix_permissions(mode))
                 .map_err(|e| format!("zip entry {name}: {e}"))?;
-            zip.write_all(bytes)
+            zip.write_all(&bytes)
                 .map_err(|e| format!("zip entry {name}: {e}"))?;
         }
         let file = zip
@@ -169,6 +331,40 @@ mod tests {
         assert_eq!(date_time_from_unix(1_767_225_600), "2026-01-01T00:00:00Z");
         assert_eq!(date_time_from_unix(1_709_251_199), "2024-02-29T23:59:59Z");
         assert_eq!(date_time_from_unix(-5), "1970-01-01T00:00:00Z");
+    }
+
+    #[test]
+    fn binary_kinds() {
+        let mut pe = vec![0u8; 0x90];
+        pe[..2].copy_from_slice(b"MZ");
+        pe[0x3c] = 0x80;
+        pe[0x80..0x84].copy_from_slice(b"PE\0\0");
+        pe[0x84..0x86].copy_from_slice(&0x8664u16.to_le_bytes());
+        assert_eq!(binary_kind(&pe), "PE x86-64");
+        pe[0x84..0x86].copy_from_slice(&0x014cu16.to_le_bytes());
+        assert_eq!(binary_kind(&pe), "PE i386");
+        assert_eq!(
+            binary_kind(&[0xcf, 0xfa, 0xed, 0xfe, 7, 0, 0, 1]),
+            "Mach-O 64-bit"
+        );
+        assert_eq!(binary_kind(b"\x7fELF\x02\x01\x01"), "an ELF file");
+        assert_eq!(binary_kind(b"MZ"), "a truncated MZ file");
+        assert_eq!(binary_kind(b"hello"), "not a PE, Mach-O or ELF binary");
+        assert!(check_platform_binary("win32", Path::new("x"), &pe).is_ok());
+        assert!(check_platform_binary("win64", Path::new("x"), &pe).is_err());
+    }
+
+    #[test]
+    fn parses_added_binaries() {
+        let a = AddedBinary::parse("win64=some/dir/x=y.dll").unwrap();
+        assert_eq!(a.platform, "win64");
+        assert_eq!(a.path, PathBuf::from("some/dir/x=y.dll"));
+        assert!(AddedBinary::parse("win128=x.dll")
+            .unwrap_err()
+            .contains("unknown platform \"win128\""));
+        assert!(AddedBinary::parse("linux64=x.so").is_err());
+        assert!(AddedBinary::parse("win64").is_err());
+        assert!(AddedBinary::parse("win64=").is_err());
     }
 
     #[test]

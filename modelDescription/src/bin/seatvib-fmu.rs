@@ -3,9 +3,15 @@
 //! ```text
 //! seatvib-fmu xml <ID>                                 print modelDescription.xml (committed form)
 //! seatvib-fmu update-xml                               rewrite modelDescription/<ID>.xml for every FMU
-//! seatvib-fmu package <ID> --lib <lib.so> --out <dir>  write <dir>/<ID>.fmu
-//! seatvib-fmu list                                     print the model identifiers
+//! seatvib-fmu package <ID> --lib <lib.so> --out <dir> [--add-binary <platform>=<path>]...
+//!                                                      write <dir>/<ID>.fmu
+//! seatvib-fmu list [--crates]                          print the model identifiers
+//!                                                      (with --crates: `<ID> <cargo package>`)
 //! ```
+//!
+//! `--add-binary` (repeatable) adds a binary built elsewhere for another FMI 2.0 platform
+//! (win64, win32, darwin64) as `binaries/<platform>/<ID>.<dll|dylib>`; the file must be a PE
+//! (Windows) or Mach-O (macOS) library of that platform.
 //!
 //! `package` stamps the XML and the zip entries with `SOURCE_DATE_EPOCH` when set, otherwise
 //! with the current time. Usually run through `scripts/build_fmus.sh`.
@@ -18,8 +24,9 @@ use seatvib_model_description::{fmus, package, render_committed};
 const USAGE: &str = "usage:
   seatvib-fmu xml <ID>
   seatvib-fmu update-xml
-  seatvib-fmu package <ID> --lib <path to lib<crate>.so> --out <dir>
-  seatvib-fmu list";
+  seatvib-fmu package <ID> --lib <path to lib<crate>.so> --out <dir> [--add-binary <platform>=<path>]...
+      (platform: win64, win32 or darwin64; repeatable)
+  seatvib-fmu list [--crates]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -69,15 +76,21 @@ fn run(args: &[String]) -> Result<(), String> {
         }
         ["package", id, rest @ ..] => {
             let (desc, extra) = lookup(id)?;
-            let (lib, out) = package_options(rest)?;
+            let (lib, out, added) = package_options(rest)?;
             let time = package::packaging_time()?;
-            let path = package::write_fmu(&desc, &extra, &lib, &out, time)?;
+            let path = package::write_fmu_with(&desc, &extra, &lib, &added, &out, time)?;
             println!("{}", path.display());
             Ok(())
         }
         ["list"] => {
             for id in fmus::IDS {
                 println!("{id}");
+            }
+            Ok(())
+        }
+        ["list", "--crates"] => {
+            for f in fmus::FMUS {
+                println!("{} {}", f.id, f.package);
             }
             Ok(())
         }
@@ -89,19 +102,26 @@ fn run(args: &[String]) -> Result<(), String> {
     }
 }
 
-fn package_options(rest: &[&str]) -> Result<(PathBuf, PathBuf), String> {
+type PackageOptions = (PathBuf, PathBuf, Vec<package::AddedBinary>);
+
+fn package_options(rest: &[&str]) -> Result<PackageOptions, String> {
     let mut lib = None;
     let mut out = None;
+    let mut added = Vec::new();
     let mut it = rest.iter();
     while let Some(&flag) = it.next() {
-        let slot = match flag {
-            "--lib" => &mut lib,
-            "--out" => &mut out,
-            other => return Err(format!("unknown option {other:?}\n{USAGE}")),
-        };
         let value = it
             .next()
             .ok_or_else(|| format!("{flag} needs a value\n{USAGE}"))?;
+        let slot = match flag {
+            "--lib" => &mut lib,
+            "--out" => &mut out,
+            "--add-binary" => {
+                added.push(package::AddedBinary::parse(value)?);
+                continue;
+            }
+            other => return Err(format!("unknown option {other:?}\n{USAGE}")),
+        };
         *slot = Some(Path::new(value).to_path_buf());
     }
     let lib = lib.ok_or_else(|| format!("package needs --lib <path>\n{USAGE}"))?;
@@ -113,5 +133,14 @@ fn package_options(rest: &[&str]) -> Result<(PathBuf, PathBuf), String> {
             lib.display()
         ));
     }
-    Ok((lib, out))
+    for a in &added {
+        if !a.path.is_file() {
+            return Err(format!(
+                "--add-binary {}={}: file not found",
+                a.platform,
+                a.path.display()
+            ));
+        }
+    }
+    Ok((lib, out, added))
 }
