@@ -1,51 +1,108 @@
 #!/usr/bin/env bash
 # Builds the seatvib FMUs and packages them as FMI 2.0 Co-Simulation archives.
 #
-#   scripts/build_fmus.sh            -> build/fmus/<ModelIdentifier>.fmu, one per FMU
+#   scripts/build_fmus.sh            -> build/fmus/<ModelIdentifier>.fmu, one per FMU (shipped)
+#   scripts/build_fmus.sh --native   -> build/fmus-native/<ModelIdentifier>.fmu (comparison only)
 #
-# Steps: `cargo build --release` of the FMU crates (each a cdylib, target/release/lib<crate>.so),
-# then `seatvib-fmu package` (crate seatvib-model-description) zips modelDescription.xml
-# (rendered from the crate's variable table), binaries/linux64/<ModelIdentifier>.so and
-# documentation/index.html, then scripts/doc_plots.py (with .venv/bin/python, when the venv
-# exists: scripts/setup.sh makes it) simulates each FMU with its default parameters and adds
-# documentation/reference_run.png, the plot index.html shows. build/ is git-ignored.
+# The FMUs are those of modelDescription/fmus.txt (the one list), read through
+# `seatvib-fmu list --crates`.
 #
-# Environment: SOURCE_DATE_EPOCH, when set, stamps generationDateAndTime and the zip entries
-# (reproducible archives); otherwise the current time is used. CARGO_TARGET_DIR is honoured.
+# Shipped build (default): the FMU crates (each a cdylib) are built by cargo-zigbuild for the
+# target x86_64-unknown-linux-gnu.2.17, so the binaries run on glibc >= 2.17 (RHEL/CentOS 7 and
+# later, the manylinux2014 baseline); zig and cargo-zigbuild come pinned from scripts/setup.sh
+# (.venv). The libraries land in target/x86_64-unknown-linux-gnu/release/lib<crate>.so; their
+# rustc flags remap the checkout and the cargo registry paths (--remap-path-prefix), so no path
+# of this machine ends up in a binary. Then `seatvib-fmu package` (crate
+# seatvib-model-description) zips modelDescription.xml (rendered from the crate's variable
+# table), binaries/linux64/<ModelIdentifier>.so and documentation/index.html, and
+# scripts/doc_plots.py (with .venv/bin/python) simulates each FMU with its default parameters and
+# adds documentation/reference_run.png, the plot index.html shows. build/ is git-ignored.
 #
-# To add an FMU: append "<crate>:<ModelIdentifier>" to FMUS (and register it in
-# modelDescription/src/fmus.rs).
+# --native: the same FMUs built by plain `cargo build --release` against this machine's glibc
+# (target/release), packaged into build/fmus-native/ without the plot: what the tests and the
+# benchmark compare the shipped binaries with. Never shipped.
+#
+# Reproducible: SOURCE_DATE_EPOCH (default: the commit time, `git log -1 --format=%ct`, when
+# this is a git checkout) stamps generationDateAndTime and every zip entry; the same commit gives
+# byte-identical .fmu files from any checkout path (scripts/check_reproducible.sh tests it).
+#
+# Environment: CARGO_TARGET_DIR is honoured; SEATVIB_VENV (default <checkout>/.venv) is the venv
+# with zig, cargo-zigbuild, fmpy and matplotlib.
 set -euo pipefail
-
-FMUS=("plant-fmu:SeatedBody5DOF" "controller-fmu:PolePlacementController" "quarter-car-fmu:QuarterCarSeat" "half-car-fmu:HalfCarSeat")
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-out="$root/build/fmus"
+mode=portable
+case "${1:-}" in
+    "") ;;
+    --native) mode=native ;;
+    *) echo "usage: scripts/build_fmus.sh [--native]" >&2; exit 2 ;;
+esac
 target_dir="${CARGO_TARGET_DIR:-$root/target}"
+venv="${SEATVIB_VENV:-$root/.venv}"
+triple=x86_64-unknown-linux-gnu
+glibc=2.17
 
+if [ -z "${SOURCE_DATE_EPOCH:-}" ] && git -C "$root" rev-parse --git-dir >/dev/null 2>&1; then
+    SOURCE_DATE_EPOCH="$(git -C "$root" log -1 --format=%ct)"
+fi
+if [ -n "${SOURCE_DATE_EPOCH:-}" ]; then
+    export SOURCE_DATE_EPOCH
+fi
+
+# The packager (a host tool) and the list of FMUs.
+cargo build --release --quiet -p seatvib-model-description --bin seatvib-fmu
+fmu_tool="$target_dir/release/seatvib-fmu"
+mapfile -t entries < <("$fmu_tool" list --crates)
+if [ "${#entries[@]}" -eq 0 ]; then
+    echo "build_fmus: seatvib-fmu list --crates printed no FMU" >&2
+    exit 1
+fi
 build_args=()
-for entry in "${FMUS[@]}"; do
-    build_args+=(-p "${entry%%:*}")
+for entry in "${entries[@]}"; do
+    build_args+=(-p "${entry#* }")
 done
-cargo build --release "${build_args[@]}"
+
+if [ "$mode" = portable ]; then
+    out="$root/build/fmus"
+    lib_dir="$target_dir/$triple/release"
+    if [ ! -x "$venv/bin/cargo-zigbuild" ]; then
+        echo "build_fmus: $venv/bin/cargo-zigbuild missing: run bash scripts/setup.sh first" >&2
+        exit 1
+    fi
+    # cargo-zigbuild runs zig as `python3 -m ziglang` from the venv.
+    export PATH="$venv/bin:$PATH"
+    cargo_home="${CARGO_HOME:-$HOME/.cargo}"
+    # Only the target artefacts get these flags (with --target, cargo does not pass RUSTFLAGS to
+    # build scripts), so the host tools and the native build are not rebuilt by them.
+    rustflags=(
+        "--remap-path-prefix=$root=/seatvib"
+        "--remap-path-prefix=$cargo_home=/cargo"
+    )
+    encoded="$(IFS=$'\x1f'; printf '%s' "${rustflags[*]}")"
+    CARGO_ENCODED_RUSTFLAGS="$encoded" \
+        cargo zigbuild --release --target "$triple.$glibc" "${build_args[@]}"
+else
+    out="$root/build/fmus-native"
+    lib_dir="$target_dir/release"
+    cargo build --release "${build_args[@]}"
+fi
 
 mkdir -p "$out"
-for entry in "${FMUS[@]}"; do
-    crate="${entry%%:*}"
-    id="${entry#*:}"
-    lib="$target_dir/release/lib${crate//-/_}.so"
-    cargo run --quiet --release -p seatvib-model-description --bin seatvib-fmu -- \
-        package "$id" --lib "$lib" --out "$out"
+fmu_files=()
+for entry in "${entries[@]}"; do
+    id="${entry%% *}"
+    crate="${entry#* }"
+    "$fmu_tool" package "$id" --lib "$lib_dir/lib${crate//-/_}.so" --out "$out"
+    fmu_files+=("$out/$id.fmu")
 done
 
+if [ "$mode" = native ]; then
+    exit 0
+fi
 # The reference-run plot of each documentation page (needs fmpy and matplotlib from the venv).
-py="$root/.venv/bin/python"
+py="$venv/bin/python"
 if [ -x "$py" ]; then
-    fmu_files=()
-    for entry in "${FMUS[@]}"; do
-        fmu_files+=("$out/${entry#*:}.fmu")
-    done
     "$py" "$root/scripts/doc_plots.py" "${fmu_files[@]}"
 else
     echo "warning: $py not found: documentation/reference_run.png was NOT added to the FMUs" \

@@ -12,11 +12,12 @@ packager writes shows the image (modelDescription/src/doc.rs). Each FMU is simul
 * QuarterCarSeat, HalfCarSeat: 10 s of their default road (ISO 8608 class C), alone; road_z_front,
   seat_z, seat_az (and seat_pitch for the half car).
 
-The archive is rewritten beside itself and renamed over it. The other members are kept as they
-are: appended to (their bytes untouched) when there is no reference_run.png yet, otherwise
-rebuilt with each member's content, ZipInfo (date, mode) and compression method. The PNG takes
-the date of documentation/index.html, and carries no time stamp, so the archives stay
-reproducible under SOURCE_DATE_EPOCH.
+The archive is rewritten beside itself and renamed over it, with its members sorted by name
+(as the packager writes them): each member keeps its content, ZipInfo (date, mode) and
+compression method. The PNG takes the date of documentation/index.html and carries no time
+stamp or software name (metadata stripped; the font is matplotlib's own DejaVu Sans, so the
+machine's fonts do not matter; matplotlib, numpy and Pillow are pinned by
+scripts/requirements.txt), so the archives stay byte-reproducible under SOURCE_DATE_EPOCH.
 """
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
+# Reproducible pictures: matplotlib's bundled font, whatever fonts the machine has.
+matplotlib.rcParams["font.family"] = "DejaVu Sans"
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -163,27 +166,23 @@ def small_png(png: bytes) -> bytes:
 
 
 def add_member(fmu: Path, png: bytes):
-    """Writes `png` into `fmu` as MEMBER (replacing an earlier one); atomic rename."""
+    """Writes `png` into `fmu` as MEMBER (replacing an earlier one), members sorted by name;
+    atomic rename."""
     tmp = fmu.with_name(f".{fmu.name}.doc.tmp")
     try:
         with zipfile.ZipFile(fmu) as src:
-            infos = src.infolist()
+            infos = [i for i in src.infolist() if i.filename != MEMBER]
             names = [i.filename for i in infos]
             ref = src.getinfo(INDEX) if INDEX in names else infos[0]
-            if MEMBER in names:  # rebuild without the old plot
-                with zipfile.ZipFile(tmp, "w") as dst:
-                    for info in infos:
-                        if info.filename != MEMBER:
-                            dst.writestr(info, src.read(info), compress_type=info.compress_type)
-            else:  # append: the existing members' bytes stay as they are
-                with open(fmu, "rb") as f, open(tmp, "wb") as g:
-                    g.write(f.read())
-        info = zipfile.ZipInfo(MEMBER, date_time=ref.date_time)
-        info.compress_type = zipfile.ZIP_DEFLATED
-        info.create_system = ref.create_system
-        info.external_attr = (0o100644 << 16)
-        with zipfile.ZipFile(tmp, "a") as dst:
-            dst.writestr(info, png)
+            info = zipfile.ZipInfo(MEMBER, date_time=ref.date_time)
+            info.compress_type = zipfile.ZIP_DEFLATED
+            info.create_system = ref.create_system
+            info.external_attr = (0o100644 << 16)
+            members = [(i, src.read(i)) for i in infos] + [(info, png)]
+            members.sort(key=lambda m: m[0].filename)
+            with zipfile.ZipFile(tmp, "w") as dst:
+                for i, data in members:
+                    dst.writestr(i, data, compress_type=i.compress_type)
         with zipfile.ZipFile(tmp) as check:
             bad = check.testzip()
             if bad is not None:
