@@ -82,9 +82,57 @@ def _panel(ax, t, curves, ylabel):
         ax.legend(fontsize=7, loc="upper right")
 
 
-def plot_plant(fmu: Path):
+def run_plant_reference(fmu: Path):
+    """(t, record): the plant's reference run (the seat sine)."""
     t, seat, mid = seat_sine()
-    rec = cosim.run_plant(fmu, seat, H, seat_mid=mid)
+    return t, cosim.run_plant(fmu, seat, H, seat_mid=mid)
+
+
+def run_controller_reference(fmu: Path):
+    """(t, closed-loop record, open-loop record): the controller's reference run, with the
+    SeatedBody5DOF.fmu beside it."""
+    plant = fmu.parent / f"{PLANT_ID}.fmu"
+    if not plant.is_file():
+        raise FileNotFoundError(f"{plant} is needed for the closed-loop reference run")
+    t, seat, mid = seat_sine()
+    cl = cosim.run_closed_loop(plant, fmu, seat, H, seat_mid=mid)
+    ol = cosim.run_plant(plant, seat, H, seat_mid=mid)
+    return t, cl, ol
+
+
+def run_vehicle_reference(fmu: Path, names):
+    """(t, (N, len(names)) outputs): a vehicle's reference run (its default road, alone)."""
+    n = int(round(ROAD_T / H))
+    out = np.empty((n, len(names)))
+    with cosim.Slave(fmu, "vehicle") as veh:
+        veh.start()
+        port = veh.port(names)
+        for i in range(n):
+            out[i] = veh.fetch(port)
+            veh.step(i * H, H)
+    return np.arange(n) * H, out
+
+
+def reference_run(fmu: Path) -> dict[str, np.ndarray]:
+    """Every recorded variable of `fmu`'s reference run (the one plotted), by name: what the
+    tests compare between the shipped and the native build, bit for bit."""
+    model_id = cosim.model_description(fmu).coSimulation.modelIdentifier
+    if model_id == PLANT_ID:
+        _, rec = run_plant_reference(fmu)
+        return {n: rec[n] for n in rec.names}
+    if model_id == CONTROLLER_ID:
+        _, cl, ol = run_controller_reference(fmu)
+        return {**{f"closed.{n}": cl[n] for n in cl.names}, **{f"open.{n}": ol[n] for n in ol.names},
+                **{f"meta.{k}": np.asarray(v, dtype=float) for k, v in cl.meta.items()
+                   if np.asarray(v).dtype.kind in "fi"}}
+    outputs = [v.name for v in cosim.model_description(fmu).modelVariables
+               if v.causality == "output" and v.type == "Real"]
+    _, out = run_vehicle_reference(fmu, outputs)
+    return {n: out[:, j] for j, n in enumerate(outputs)}
+
+
+def plot_plant(fmu: Path):
+    t, rec = run_plant_reference(fmu)
     fig, ax = _figure(2, 2, f"{PLANT_ID}: {SINE_TITLE}")
     _panel(ax[0], t, [("z1", rec["z1"] * 1e3), ("seat_z", rec["seat_z"] * 1e3)], "z1 [mm]")
     _panel(ax[1], t, [("theta2", np.degrees(rec["theta2"]))], "theta2 [deg]")
@@ -94,12 +142,7 @@ def plot_plant(fmu: Path):
 
 
 def plot_controller(fmu: Path):
-    plant = fmu.parent / f"{PLANT_ID}.fmu"
-    if not plant.is_file():
-        raise FileNotFoundError(f"{plant} is needed for the closed-loop reference run")
-    t, seat, mid = seat_sine()
-    cl = cosim.run_closed_loop(plant, fmu, seat, H, seat_mid=mid)
-    ol = cosim.run_plant(plant, seat, H, seat_mid=mid)
+    t, cl, ol = run_controller_reference(fmu)
     fig, ax = _figure(2, 2, f"{CONTROLLER_ID} with {PLANT_ID} in closed loop: {SINE_TITLE}")
     _panel(ax[0], t, [("Fx", cl["Fx"])], "Fx [N]")
     _panel(ax[1], t, [("Fz", cl["Fz"])], "Fz [N]")
@@ -110,15 +153,7 @@ def plot_controller(fmu: Path):
 
 def plot_vehicle(fmu: Path, model_id: str):
     names = ["road_z_front", "seat_z", "seat_az"] + (["seat_pitch"] if model_id == VEHICLES["half"] else [])
-    n = int(round(ROAD_T / H))
-    out = np.empty((n, len(names)))
-    with cosim.Slave(fmu, "vehicle") as veh:
-        veh.start()
-        port = veh.port(names)
-        for i in range(n):
-            out[i] = veh.fetch(port)
-            veh.step(i * H, H)
-    t = np.arange(n) * H
+    t, out = run_vehicle_reference(fmu, names)
     d = cosim.start_values(fmu)
     road = f"ISO 8608 class {'ABCDEFGH'[int(d['road_class']) - 1]}" if d.get("road_mode") == 1 else "default road"
     title = f"{model_id} alone: {road} at {d.get('speed', float('nan')):g} m/s, default parameters, h = {H * 1e3:g} ms"
