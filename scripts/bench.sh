@@ -3,9 +3,10 @@
 #
 #   bash scripts/bench.sh            -> the table on stdout; raw results in build/bench/
 #
-# Steps: package the FMUs (scripts/build_fmus.sh, release); the native master over the packaged
+# Steps: package the FMUs (scripts/build_fmus.sh: the shipped glibc 2.17 build in build/fmus, and
+# --native: the host-glibc build in build/fmus-native); the native master over the packaged
 # .fmu files (crates/bench, bin native-master: each FMU, the loops, 1-1000 instances, variable
-# step, the RK4 peer); the Criterion benches (model step, initialisation); the fmpy loop with the
+# step, the RK4 peer, and the doStep time of each shipped FMU beside its native build); the Criterion benches (model step, initialisation); the fmpy loop with the
 # Rust plant and with the PythonFMU peer built into build/bench/ (scripts/bench/fmpy_loop.py);
 # then scripts/bench/table.py prints the table with the machine (nproc, CPU, rustc).
 # Needs the venv of scripts/setup.sh with pythonfmu installed. Takes about 3-5 minutes on the
@@ -44,11 +45,13 @@ machine=(
 
 log "building the FMUs and the bench (release)"
 bash scripts/build_fmus.sh >&2
+bash scripts/build_fmus.sh --native >&2
 cargo build --release -p seatvib-bench --bin native-master >&2
 cargo bench -p seatvib-bench --no-run >&2
 
 log "native master ($RUNS runs per number)"
-"$TARGET_DIR/release/native-master" --runs "$RUNS" --fmu-dir "$ROOT/build/fmus" >"$OUT/native.tsv"
+"$TARGET_DIR/release/native-master" --runs "$RUNS" --fmu-dir "$ROOT/build/fmus" \
+    --native-dir "$ROOT/build/fmus-native" >"$OUT/native.tsv"
 
 log "Criterion benches"
 rm -rf "$TARGET_DIR/criterion"

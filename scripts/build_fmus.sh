@@ -50,9 +50,10 @@ if [ -n "${SOURCE_DATE_EPOCH:-}" ]; then
     export SOURCE_DATE_EPOCH
 fi
 
-# The packager (a host tool) and the list of FMUs.
-cargo build --release --quiet -p seatvib-model-description --bin seatvib-fmu
-fmu_tool="$target_dir/release/seatvib-fmu"
+# The packager (a host tool, dev profile: the same artefacts as `cargo test` builds) and the
+# list of FMUs.
+cargo build --quiet -p seatvib-model-description --bin seatvib-fmu
+fmu_tool="$target_dir/debug/seatvib-fmu"
 mapfile -t entries < <("$fmu_tool" list --crates)
 if [ "${#entries[@]}" -eq 0 ]; then
     echo "build_fmus: seatvib-fmu list --crates printed no FMU" >&2

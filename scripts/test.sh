@@ -1,7 +1,13 @@
 #!/usr/bin/env bash
 # The project's test command (README, and CI through .ci/run):
-#   setup (apt + .venv), rustfmt check, clippy -D warnings, build + package the FMUs,
-#   cargo test (unit + integration; the fmi-import test loads build/fmus/*.fmu), pytest.
+#   setup (apt + .venv + the pinned zig / cargo-zigbuild), rustfmt check, clippy -D warnings,
+#   build + package the shipped FMUs (glibc 2.17 binaries, build/fmus) and the native comparison
+#   build (build/fmus-native), the ELF check of the shipped binaries (fmu-elf-check: glibc <= 2.17,
+#   NEEDED, no RPATH/RUNPATH, exports = the declared FMI interfaces), cargo test (unit +
+#   integration; the fmi-import test loads build/fmus/*.fmu), the fuzzer and a bounded
+#   hostile-handle fuzz run, valgrind (all on the shipped binaries of build/fmus), pytest (incl.
+#   shipped vs native bit for bit), and the reproducible-packaging check (a second build from a
+#   copy of the checkout at another path must give byte-identical .fmu files).
 # Every step runs even if an earlier one failed (except setup); the exit status is non-zero if any
 # step failed, and a summary of the steps is printed at the end.
 set -euo pipefail
@@ -59,10 +65,15 @@ export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
 run_step rustfmt cargo fmt --all -- --check
 run_step clippy cargo clippy --workspace --all-targets -- -D warnings
 run_step build-fmus bash scripts/build_fmus.sh
+run_step build-native bash scripts/build_fmus.sh --native
+run_step elf-check cargo run --quiet -p seatvib-elf-check --bin fmu-elf-check -- build/fmus
 run_step cargo-test cargo test --workspace
-# Reliability (issue 7): the call-sequence fuzzer over every packaged FMU (bounded: ~40 s per FMU)
-# and valgrind memcheck over the fuzz corpus and an fmpy closed-loop run.
+# Reliability (issue 7): the call-sequence fuzzer over every shipped FMU of build/fmus (bounded:
+# ~40 s per FMU), a bounded run with hostile handles (other FMUs' component and FMU-state
+# pointers; ~10 s per FMU), and valgrind memcheck over the fuzz corpus and an fmpy closed loop.
 run_step fuzz cargo run --release --quiet -p seatvib-reliability --bin fmi-fuzz -- --seconds 40
+run_step fuzz-hostile cargo run --release --quiet -p seatvib-reliability --bin fmi-fuzz -- \
+    --hostile-handles --seconds 10 --seed 2
 run_step valgrind bash tests/reliability/run_valgrind.sh
 
 mkdir -p build/test-results
@@ -76,6 +87,7 @@ pytest_step() {
     return "$rc"
 }
 run_step pytest pytest_step
+run_step reproducible bash scripts/check_reproducible.sh
 
 summary
 exit "$failed"

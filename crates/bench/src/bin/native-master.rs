@@ -1,7 +1,7 @@
 //! `native-master`: times the packaged FMUs through their C API as a native master calls them.
 //!
-//! Usage: `native-master [--runs N] [--fmu-dir DIR] [--quick] [--only SECTION]` (sections
-//! `single loop vehicles variable rk4 scale`). Prints progress to stderr and
+//! Usage: `native-master [--runs N] [--fmu-dir DIR] [--native-dir DIR] [--quick]
+//! [--only SECTION]` (sections `single loop vehicles variable rk4 scale portable`). Prints progress to stderr and
 //! one `ROW\tname\tmedian\tmin\tmax\tunit\ttarget\tmet` line per result to stdout (gathered
 //! into one table by `scripts/bench.sh`). Every number is the median and min-max over `N`
 //! timed runs (default 7) after one warm-up run.
@@ -10,7 +10,10 @@
 //! outputs), the plant + controller loop, the vehicle + plant + controller loop (for each
 //! vehicle archive present), 1/10/100/1000 plant instances stepped together and the memory per
 //! instance, variable step sizes (first step at a new h, later steps, 20 step sizes cycled),
-//! and the RK4 peer against the exact zero-order hold.
+//! the RK4 peer against the exact zero-order hold, and (`portable`, when `--native-dir` holds
+//! archives: `scripts/build_fmus.sh --native` writes build/fmus-native) the doStep time of every
+//! FMU of `--fmu-dir` (the shipped glibc 2.17 build) beside the same FMU built natively, the
+//! runs of the two interleaved, and their ratio (target: shipped within 5 % of native).
 
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -33,8 +36,10 @@ struct Config {
     /// Multiplies every step count (0.01 for --quick).
     scale: f64,
     fmu_dir: PathBuf,
-    /// Run only this section (single, loop, vehicles, variable, rk4, scale), or all.
+    /// Run only this section (single, loop, vehicles, variable, rk4, scale, portable), or all.
     only: Option<String>,
+    /// The natively built archives to compare the shipped ones with (section `portable`).
+    native_dir: Option<PathBuf>,
 }
 
 impl Config {
@@ -76,6 +81,50 @@ fn single_fmu(cfg: &Config, fmu: &Fmu, target: Target) -> Result<(), FmuError> {
     if !single.out_values.iter().all(|v| v.is_finite()) {
         return Err(FmuError(format!("{id}: non-finite outputs")));
     }
+    Ok(())
+}
+
+/// doStep of the shipped and the native build of one FMU, runs interleaved (each round times
+/// one run of each after its own warm-up), and the shipped / native ratio in percent.
+fn portable_vs_native(cfg: &Config, shipped: &Fmu, native: &Fmu) -> Result<(), FmuError> {
+    let id = &shipped.model_identifier;
+    let mut a = Single::new(shipped, H)?;
+    let mut b = Single::new(native, H)?;
+    a.set_step_get(0)?;
+    b.set_step_get(0)?;
+    let steps = cfg.steps(200_000);
+    let (mut sa, mut sb, mut ratio) = (Vec::new(), Vec::new(), Vec::new());
+    for round in 0..cfg.runs {
+        // alternate which build goes first, so neither always runs on a warmer machine
+        let (ta, tb) = if round % 2 == 0 {
+            let ta = time_runs(1, steps, |_| a.do_step())?.median;
+            (ta, time_runs(1, steps, |_| b.do_step())?.median)
+        } else {
+            let tb = time_runs(1, steps, |_| b.do_step())?.median;
+            (time_runs(1, steps, |_| a.do_step())?.median, tb)
+        };
+        sa.push(ta);
+        sb.push(tb);
+        ratio.push(100.0 * ta / tb);
+    }
+    emit(Row::new(
+        format!("{id}: fmi2DoStep, shipped build (glibc 2.17, zig)"),
+        Summary::of(&sa),
+        "ns",
+        Target::None,
+    ));
+    emit(Row::new(
+        format!("{id}: fmi2DoStep, native build (host glibc)"),
+        Summary::of(&sb),
+        "ns",
+        Target::None,
+    ));
+    emit(Row::new(
+        format!("{id}: shipped / native doStep time"),
+        Summary::of(&ratio),
+        "%",
+        Target::AtMost(105.0),
+    ));
     Ok(())
 }
 
@@ -391,8 +440,37 @@ fn run(cfg: &Config) -> Result<(), FmuError> {
     if cfg.runs_section("rk4") {
         rk4_peer(cfg)?;
     }
+    if cfg.runs_section("portable") {
+        portable(cfg)?;
+    }
     if cfg.runs_section("scale") {
         scale(cfg, &plant)?;
+    }
+    Ok(())
+}
+
+/// Section `portable`: every FMU of the shipped folder against its native build.
+fn portable(cfg: &Config) -> Result<(), FmuError> {
+    let Some(dir) = cfg.native_dir.as_deref() else {
+        println!("NOTE\tno --native-dir: shipped vs native doStep not measured");
+        return Ok(());
+    };
+    let mut ids = vec![PLANT, CONTROLLER];
+    ids.extend(VEHICLES);
+    for id in ids {
+        if !dir.join(format!("{id}.fmu")).is_file()
+            || !cfg.fmu_dir.join(format!("{id}.fmu")).is_file()
+        {
+            println!(
+                "NOTE\t{id}: not in both {} and {}: shipped vs native not measured",
+                cfg.fmu_dir.display(),
+                dir.display()
+            );
+            continue;
+        }
+        let shipped = Fmu::load_from(&cfg.fmu_dir, id)?;
+        let native = Fmu::load_from(dir, id)?;
+        portable_vs_native(cfg, &shipped, &native)?;
     }
     Ok(())
 }
@@ -403,6 +481,7 @@ fn main() {
         scale: 1.0,
         fmu_dir: seatvib_bench::fmu_dir(),
         only: None,
+        native_dir: None,
     };
     let mut args = std::env::args().skip(1);
     while let Some(arg) = args.next() {
@@ -419,6 +498,13 @@ fn main() {
                     .next()
                     .map(PathBuf::from)
                     .unwrap_or_else(|| usage("--fmu-dir needs a directory"))
+            }
+            "--native-dir" => {
+                cfg.native_dir = Some(
+                    args.next()
+                        .map(PathBuf::from)
+                        .unwrap_or_else(|| usage("--native-dir needs a directory")),
+                )
             }
             "--quick" => cfg.scale = 0.01,
             "--only" => {
@@ -441,6 +527,6 @@ fn usage(message: &str) -> ! {
     if !message.is_empty() {
         eprintln!("native-master: {message}");
     }
-    eprintln!("usage: native-master [--runs N] [--fmu-dir DIR] [--quick] [--only SECTION]\n  sections: single loop vehicles variable rk4 scale");
+    eprintln!("usage: native-master [--runs N] [--fmu-dir DIR] [--native-dir DIR] [--quick] [--only SECTION]\n  sections: single loop vehicles variable rk4 scale portable");
     std::process::exit(2);
 }

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The release bundle: dist/seatvib-<version>/ with the four shipped .fmu (glibc 2.17 Linux
+# binaries, reproducible archives), the .ssp files of the coupled systems (python -m seatvib.ssp),
+# a short user README (scripts/release/README.md) and SHA256SUMS.
+#
+#   bash scripts/release.sh          -> dist/seatvib-<version>/ (dist/ is git-ignored)
+#
+# <version> is [workspace.package] version of Cargo.toml (the FMUs' `version` and
+# `generationTool` carry the same). Steps: setup, build_fmus.sh, the ELF check of the shipped
+# binaries (fmu-elf-check: a release never ships a binary that breaks the rules), the SSPs, the
+# README, SHA256SUMS.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+version="$(sed -n '/^\[workspace.package\]/,/^\[/ s/^version *= *"\(.*\)"/\1/p' Cargo.toml)"
+if [ -z "$version" ]; then
+    echo "release: no [workspace.package] version in Cargo.toml" >&2
+    exit 1
+fi
+out="$ROOT/dist/seatvib-$version"
+
+bash scripts/setup.sh
+bash scripts/build_fmus.sh
+cargo run --quiet -p seatvib-elf-check --bin fmu-elf-check -- build/fmus
+
+rm -rf "$out"
+mkdir -p "$out/ssp"
+mapfile -t ids < <(awk '!/^#/ && NF { print $1 }' modelDescription/fmus.txt)
+for id in "${ids[@]}"; do
+    cp "build/fmus/$id.fmu" "$out/"
+done
+.venv/bin/python -m seatvib.ssp --fmu-dir build/fmus --out "$out/ssp"
+sed "s/@VERSION@/$version/g" scripts/release/README.md >"$out/README.md"
+(cd "$out" && find . -type f ! -name SHA256SUMS -printf '%P\n' | LC_ALL=C sort | xargs sha256sum >SHA256SUMS)
+
+echo "release: $out"
+(cd "$out" && cat SHA256SUMS)
