@@ -125,6 +125,14 @@ fn portable_vs_native(cfg: &Config, shipped: &Fmu, native: &Fmu) -> Result<(), F
         "%",
         Target::AtMost(105.0),
     ));
+    // On a shared, loaded machine the fastest run of each build is the steadier comparison.
+    let best = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+    emit(Row::new(
+        format!("{id}: shipped / native, fastest runs"),
+        Summary::of(&[100.0 * best(&sa) / best(&sb)]),
+        "%",
+        Target::AtMost(105.0),
+    ));
     Ok(())
 }
 
