@@ -386,15 +386,21 @@ impl Model for Controller {
         limits.copy_from_slice(&values[v.limits..v.limits + 3]);
         let law = ControlLaw::try_new(designed.gain, limits).map_err(|e| e.to_string())?;
         let mut controller = Controller { law };
-        controller.calculate_outputs(v, values);
+        controller.calculate_outputs(v, values, 0.0);
         Ok(controller)
     }
 
-    fn calculate_outputs(&mut self, v: &ControllerVars, values: &mut [f64]) {
+    fn calculate_outputs(&mut self, v: &ControllerVars, values: &mut [f64], _t: f64) {
         self.evaluate(v, values);
     }
 
-    fn do_step(&mut self, v: &ControllerVars, values: &mut [f64], _h: f64) -> Result<(), String> {
+    fn do_step(
+        &mut self,
+        v: &ControllerVars,
+        values: &mut [f64],
+        _t: f64,
+        _h: f64,
+    ) -> Result<(), String> {
         // A static law: the output at the end of the step is the law at the held inputs.
         self.evaluate(v, values);
         Ok(())

@@ -92,19 +92,19 @@ impl Model for Toy {
     fn initialize(v: &ToyVars, values: &mut [f64]) -> Result<Self, String> {
         values[v.gain2] = 2.0 * values[v.gain];
         let mut toy = Toy { z: 0.0 };
-        toy.calculate_outputs(v, values);
+        toy.calculate_outputs(v, values, 0.0);
         Ok(toy)
     }
 
-    fn calculate_outputs(&mut self, v: &ToyVars, values: &mut [f64]) {
+    fn calculate_outputs(&mut self, v: &ToyVars, values: &mut [f64], _t: f64) {
         values[v.y] = values[v.gain] * values[v.u];
         values[v.z] = self.z;
     }
 
-    fn do_step(&mut self, v: &ToyVars, values: &mut [f64], h: f64) -> Result<(), String> {
+    fn do_step(&mut self, v: &ToyVars, values: &mut [f64], _t: f64, h: f64) -> Result<(), String> {
         self.z += values[v.u] * h;
         values[v.count] += 1.0;
-        self.calculate_outputs(v, values);
+        self.calculate_outputs(v, values, 0.0);
         Ok(())
     }
 

@@ -386,12 +386,18 @@ impl Model for Plant {
         Ok(plant)
     }
 
-    fn calculate_outputs(&mut self, vars: &PlantVars, values: &mut [f64]) {
+    fn calculate_outputs(&mut self, vars: &PlantVars, values: &mut [f64], _t: f64) {
         let v = Self::input_vector(vars, values);
         self.write_outputs(vars, values, &v);
     }
 
-    fn do_step(&mut self, vars: &PlantVars, values: &mut [f64], h: f64) -> Result<(), String> {
+    fn do_step(
+        &mut self,
+        vars: &PlantVars,
+        values: &mut [f64],
+        _t: f64,
+        h: f64,
+    ) -> Result<(), String> {
         let v = Self::input_vector(vars, values);
         // The state is only advanced when the new one is finite.
         let Some(qdd) = wide::step_checked(&mut self.sim, &v, h) else {

@@ -20,15 +20,23 @@ fn vehicle_steps(c: &mut Criterion) {
     };
     let mut quarter = QuarterCarSimulator::new(&QuarterCarParams::DEFAULT, &RoadParams::defaults())
         .expect("default quarter car");
-    quarter.step(H, &loads, 0.0);
+    quarter.step(0.0, H, &loads, 0.0);
+    let mut t = H;
     c.bench_function("vehicle_step/quarter_car", |b| {
-        b.iter(|| quarter.step(H, black_box(&loads), 0.0))
+        b.iter(|| {
+            quarter.step(t, H, black_box(&loads), 0.0);
+            t += H;
+        })
     });
     let mut half = HalfCarSimulator::new(&HalfCarParams::DEFAULT, &RoadParams::defaults())
         .expect("default half car");
-    half.step(H, &loads, [0.0; 2]);
+    half.step(0.0, H, &loads, [0.0; 2]);
+    let mut t = H;
     c.bench_function("vehicle_step/half_car", |b| {
-        b.iter(|| half.step(H, black_box(&loads), [0.0; 2]))
+        b.iter(|| {
+            half.step(t, H, black_box(&loads), [0.0; 2]);
+            t += H;
+        })
     });
 }
 

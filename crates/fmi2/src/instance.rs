@@ -548,7 +548,9 @@ impl<M: Model> Instance<M> {
             return Ok(());
         }
         match M::initialize(&self.table.refs, &mut self.values) {
-            Ok(model) => {
+            Ok(mut model) => {
+                // The outputs at the FMU's clock (a time-varying model such as a road).
+                model.calculate_outputs(&self.table.refs, &mut self.values, self.time);
                 if let Some((name, value)) = self.non_finite_output() {
                     self.model = None;
                     return Err(self.log.error(&format!(
@@ -608,7 +610,7 @@ impl<M: Model> Instance<M> {
     fn refresh_outputs(&mut self) {
         if self.outputs_stale {
             if let Some(model) = self.model.as_mut() {
-                model.calculate_outputs(&self.table.refs, &mut self.values);
+                model.calculate_outputs(&self.table.refs, &mut self.values, self.time);
             }
             self.outputs_stale = false;
         }
@@ -791,7 +793,10 @@ impl<M: Model> Instance<M> {
                 self.time
             ));
         }
-        let end = current_time + step;
+        // One clock: the FMU's own time (start + the steps taken; the master's point agrees
+        // with it to the tolerance above) is the time the model steps from.
+        let start = self.time;
+        let end = start + step;
         if !end.is_finite() {
             return self.log.error(&format!(
                 "fmi2DoStep: the step from {current_time} by {step} does not end at a finite time"
@@ -809,7 +814,7 @@ impl<M: Model> Instance<M> {
                 .log
                 .error("fmi2DoStep: the model was not built (internal error)");
         };
-        match model.do_step(&self.table.refs, &mut self.values, step) {
+        match model.do_step(&self.table.refs, &mut self.values, start, step) {
             Ok(()) => {
                 self.time = end;
                 self.outputs_stale = false;

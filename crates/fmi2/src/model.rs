@@ -121,14 +121,22 @@ pub trait Model: Sized + Clone + Send + 'static {
     /// the user that names the offending variable and the rule it breaks.
     fn initialize(vars: &Self::Vars, values: &mut [f64]) -> Result<Self, String>;
 
-    /// Recomputes the outputs from the current state and the inputs in `values` (called after
-    /// the master changed inputs or tunable parameters between steps). Must not allocate.
-    fn calculate_outputs(&mut self, vars: &Self::Vars, values: &mut [f64]);
+    /// Recomputes the outputs at time `t` (the FMU's one clock: the communication point in
+    /// CS, `fmi2SetTime` in ME) from the current state and the inputs in `values` (called after
+    /// initialization and after the master changed the time, states, inputs or tunable
+    /// parameters). Must not allocate.
+    fn calculate_outputs(&mut self, vars: &Self::Vars, values: &mut [f64], t: f64);
 
-    /// Advances the state by `h` seconds with the inputs in `values` held over the step, then
-    /// writes the outputs at the end of the step. `h` is finite and positive. Must not allocate
-    /// once a step size has been seen.
-    fn do_step(&mut self, vars: &Self::Vars, values: &mut [f64], h: f64) -> Result<(), String>;
+    /// Advances the state from time `t` (the FMU's clock, the start of the step) by `h`
+    /// seconds with the inputs in `values` held over the step, then writes the outputs at
+    /// `t + h`. `h` is finite and positive. Must not allocate once a step size has been seen.
+    fn do_step(
+        &mut self,
+        vars: &Self::Vars,
+        values: &mut [f64],
+        t: f64,
+        h: f64,
+    ) -> Result<(), String>;
 
     /// ME: writes the continuous states (the order of [`Model::state_vars`]) into `x`.
     fn continuous_states(&self, _x: &mut [f64]) {}

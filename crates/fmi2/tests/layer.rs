@@ -85,16 +85,16 @@ impl Model for Toy {
         }
         let toy = Toy { y: 0.0 };
         let mut toy2 = toy.clone();
-        toy2.calculate_outputs(v, values);
+        toy2.calculate_outputs(v, values, 0.0);
         Ok(toy)
     }
 
-    fn calculate_outputs(&mut self, v: &ToyVars, values: &mut [f64]) {
+    fn calculate_outputs(&mut self, v: &ToyVars, values: &mut [f64], _t: f64) {
         values[v.y] = self.y + values[v.offset];
         values[v.y_plus_u] = self.y + values[v.u];
     }
 
-    fn do_step(&mut self, v: &ToyVars, values: &mut [f64], h: f64) -> Result<(), String> {
+    fn do_step(&mut self, v: &ToyVars, values: &mut [f64], _t: f64, h: f64) -> Result<(), String> {
         if values[v.u] == 666.0 {
             panic!("the toy model panics on u = 666");
         }
@@ -104,7 +104,7 @@ impl Model for Toy {
         if values[v.enabled] != 0.0 {
             self.y += values[v.gain] * values[v.mode] * values[v.u] * h;
         }
-        self.calculate_outputs(v, values);
+        self.calculate_outputs(v, values, 0.0);
         Ok(())
     }
 

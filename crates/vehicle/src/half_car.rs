@@ -329,7 +329,8 @@ impl HalfCarParams {
     }
 }
 
-/// The half car on its road: state, time since the start, exact stepping.
+/// The half car on its road: state and exact stepping. The time is the caller's (the FMU's one
+/// clock), as for [`crate::QuarterCarSimulator`].
 ///
 /// The rear wheel sees the front wheel's road `wheelbase / speed` later; in external mode both
 /// heights are inputs. Hold order as for the quarter car: generated road heights with a
@@ -341,10 +342,11 @@ pub struct HalfCarSimulator {
     road: Road,
     system: LinearSystem<HALF_CAR_STATES, HALF_CAR_INPUTS, 18>,
     x: HalfCarState,
-    time: f64,
     rear_delay: f64,
-    /// The generated [front, rear] road heights at `time`.
-    road_now: [f64; 2],
+    /// The time of the cached generated road heights `road_cached` (the end of the last step).
+    road_time: f64,
+    /// The generated [front, rear] road heights at `road_time`.
+    road_cached: [f64; 2],
 }
 
 impl HalfCarSimulator {
@@ -373,11 +375,11 @@ impl HalfCarSimulator {
             road,
             system: LinearSystem::new(a, b),
             x: HalfCarState::zeros(),
-            time: 0.0,
             rear_delay,
-            road_now: [0.0; 2],
+            road_time: 0.0,
+            road_cached: [0.0; 2],
         };
-        sim.road_now = sim.generated_road(0.0);
+        sim.road_cached = sim.generated_road(0.0);
         Ok(sim)
     }
 
@@ -402,33 +404,29 @@ impl HalfCarSimulator {
         self.rear_delay
     }
 
-    /// Time since the start, s.
-    pub fn time(&self) -> f64 {
-        self.time
-    }
-
     /// The state `[z, theta, z_uf, z_ur, z', theta', z_uf', z_ur']`.
     pub fn state(&self) -> &HalfCarState {
         &self.x
     }
 
-    /// Replaces the state and the time (restoring a saved FMU state).
-    pub fn set_state(&mut self, x: HalfCarState, time: f64) {
+    /// Replaces the state (restoring a saved FMU state, or Model Exchange's
+    /// `fmi2SetContinuousStates`).
+    pub fn set_state(&mut self, x: HalfCarState) {
         self.x = x;
-        self.time = time;
-        self.road_now = self.generated_road(time);
     }
 
     fn generated_road(&self, t: f64) -> [f64; 2] {
         [self.road.height(t), self.road.height(t - self.rear_delay)]
     }
 
-    /// The [front, rear] road heights now: generated, or `external` in external mode.
-    pub fn road_heights(&self, external: [f64; 2]) -> [f64; 2] {
+    /// The [front, rear] road heights at `t`: generated, or `external` in external mode.
+    pub fn road_heights(&self, t: f64, external: [f64; 2]) -> [f64; 2] {
         if self.road.is_external() {
             external
+        } else if t == self.road_time {
+            self.road_cached
         } else {
-            self.road_now
+            self.generated_road(t)
         }
     }
 
@@ -436,32 +434,32 @@ impl HalfCarSimulator {
         HalfCarInput::from_column_slice(&[road[0], road[1], loads.fx, loads.fz, loads.my])
     }
 
-    /// Advances by `h` (> 0, finite) with `loads` and the external road heights held.
-    pub fn step(&mut self, h: f64, loads: &SeatLoads, external: [f64; 2]) {
-        let end = self.time + h;
+    /// Advances from `t` by `h` (> 0, finite) with `loads` and the external road heights held.
+    pub fn step(&mut self, t: f64, h: f64, loads: &SeatLoads, external: [f64; 2]) {
+        let end = t + h;
         let generated_end = self.generated_road(end);
         let road_end = if self.road.is_external() {
             external
         } else {
             generated_end
         };
-        let u0 = Self::input(self.road_heights(external), loads);
+        let u0 = Self::input(self.road_heights(t, external), loads);
         let u1 = Self::input(road_end, loads);
         self.x = self.system.step(&self.x, &u0, &u1, h);
-        self.time = end;
-        self.road_now = generated_end;
+        self.road_time = end;
+        self.road_cached = generated_end;
     }
 
-    /// The state derivative now for the given loads and external road heights.
-    pub fn derivative(&self, loads: &SeatLoads, external: [f64; 2]) -> HalfCarState {
+    /// The state derivative at `t` for the given loads and external road heights.
+    pub fn derivative(&self, t: f64, loads: &SeatLoads, external: [f64; 2]) -> HalfCarState {
         self.system
-            .derivative(&self.x, &Self::input(self.road_heights(external), loads))
+            .derivative(&self.x, &Self::input(self.road_heights(t, external), loads))
     }
 
-    /// The seat motion now (accelerations with the current loads).
-    pub fn seat_motion(&self, loads: &SeatLoads, external: [f64; 2]) -> SeatMotion {
+    /// The seat motion at `t` (accelerations with the current loads).
+    pub fn seat_motion(&self, t: f64, loads: &SeatLoads, external: [f64; 2]) -> SeatMotion {
         self.params
-            .seat_motion(&self.x, &self.derivative(loads, external))
+            .seat_motion(&self.x, &self.derivative(t, loads, external))
     }
 }
 
@@ -529,8 +527,8 @@ mod tests {
             fz: -600.0,
             my: 0.0,
         };
-        for _ in 0..60 {
-            sim.step(1.0, &loads, [0.0, 0.0]);
+        for k in 0..60 {
+            sim.step(k as f64, 1.0, &loads, [0.0, 0.0]);
         }
         // Axle reactions of an upward force F at x ahead of G: the front spring pair carries
         // F (b + x) / L, the rear F (a - x) / L (tension for F > 0).
@@ -540,7 +538,7 @@ mod tests {
         let rear_point = loads.fz * (a - x) / (l * series(4e4, 4e5));
         let theta = (rear_point - front_point) / l;
         let heave = front_point + a * theta;
-        let seat = sim.seat_motion(&loads, [0.0, 0.0]);
+        let seat = sim.seat_motion(60.0, &loads, [0.0, 0.0]);
         assert!((sim.state()[0] - heave).abs() < 1e-10, "{}", sim.state()[0]);
         assert!((sim.state()[1] - theta).abs() < 1e-10);
         assert!((seat.z - (heave - x * theta)).abs() < 1e-10);
@@ -571,7 +569,7 @@ mod tests {
         // The front axle point (1.2 m ahead) is lower than the rear one.
         assert!(eq[0] - 1.2 * eq[1] < eq[0] + 1.5 * eq[1]);
         // Instantaneous accelerations: Fx above G pitches forward, Fz ahead of G nose-up.
-        let d = |loads: SeatLoads| sim.seat_motion(&loads, [0.0, 0.0]);
+        let d = |loads: SeatLoads| sim.seat_motion(0.0, &loads, [0.0, 0.0]);
         let forward = d(SeatLoads {
             fx: 10.0,
             ..SeatLoads::default()
@@ -608,10 +606,11 @@ mod tests {
         let mut front_wheel_moves = None;
         // Rear wheel travel before its bump (through the body only) and 20 ms into it.
         let (mut rear_wheel_before, mut rear_wheel_on_bump) = (0.0f64, 0.0);
+        let mut t = 0.0;
         for _ in 0..1000 {
-            sim.step(h, &SeatLoads::default(), [0.0, 0.0]);
-            let t = sim.time();
-            let [front, rear] = sim.road_heights([0.0, 0.0]);
+            sim.step(t, h, &SeatLoads::default(), [0.0, 0.0]);
+            t += h;
+            let [front, rear] = sim.road_heights(t, [0.0, 0.0]);
             assert!((rear - sim.road().height(t - delay)).abs() < 1e-15);
             if front > 0.0 && front_start.is_none() {
                 front_start = Some(t);
@@ -647,10 +646,15 @@ mod tests {
             let mut sim =
                 HalfCarSimulator::new(&HalfCarParams::DEFAULT, &road(mode)).expect("valid");
             let delay = sim.rear_delay();
+            let mut t = 0.0;
             for _ in 0..2000 {
-                sim.step(1e-3, &SeatLoads::default(), [0.0, 0.0]);
-                let [_, rear] = sim.road_heights([0.0, 0.0]);
-                assert_eq!(rear, sim.road().height(sim.time() - delay));
+                sim.step(t, 1e-3, &SeatLoads::default(), [0.0, 0.0]);
+                t += 1e-3;
+                let [_, rear] = sim.road_heights(t, [0.0, 0.0]);
+                assert_eq!(rear, sim.road().height(t - delay));
+                // Off the cached step end, the heights are evaluated at the given time.
+                let [_, rear_mid] = sim.road_heights(t - 5e-4, [0.0, 0.0]);
+                assert_eq!(rear_mid, sim.road().height(t - 5e-4 - delay));
             }
         }
     }
@@ -665,9 +669,9 @@ mod tests {
             },
         )
         .expect("speed is not used in external mode");
-        assert_eq!(sim.road_heights([0.01, -0.02]), [0.01, -0.02]);
-        for _ in 0..20_000 {
-            sim.step(1e-3, &SeatLoads::default(), [0.01, 0.01]);
+        assert_eq!(sim.road_heights(0.0, [0.01, -0.02]), [0.01, -0.02]);
+        for k in 0..20_000 {
+            sim.step(k as f64 * 1e-3, 1e-3, &SeatLoads::default(), [0.01, 0.01]);
         }
         // Both wheels 10 mm up: the whole car 10 mm up, no pitch.
         assert!((sim.state()[0] - 0.01).abs() < 1e-9 && sim.state()[1].abs() < 1e-9);

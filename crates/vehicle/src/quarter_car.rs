@@ -208,7 +208,10 @@ impl QuarterCarParams {
     }
 }
 
-/// The quarter car on its road: state, time since the start, exact stepping.
+/// The quarter car on its road: state and exact stepping. The time is the caller's (the FMU's
+/// one clock): [`QuarterCarSimulator::step`] steps from a given `t`, and the outputs and
+/// derivatives are evaluated at a given `t`, so a Model Exchange master's `fmi2SetTime` and a
+/// Co-Simulation master's communication points drive the same road.
 ///
 /// Hold order over a step: the generated road (iso8608, sine, bump) is known at both ends of
 /// the step and enters with a first-order hold (linear between them); the load and an external
@@ -220,25 +223,27 @@ pub struct QuarterCarSimulator {
     road: Road,
     system: LinearSystem<QUARTER_CAR_STATES, QUARTER_CAR_INPUTS, 10>,
     x: QuarterCarState,
-    time: f64,
-    /// The generated road height at `time`.
-    road_now: f64,
+    /// The time of the cached generated road height `road_cached` (the end of the last step).
+    road_time: f64,
+    /// The generated road height at `road_time`.
+    road_cached: f64,
 }
 
 impl QuarterCarSimulator {
-    /// The quarter car at rest in static equilibrium (x = 0) at time 0 on the road of `road`.
+    /// The quarter car at rest in static equilibrium (x = 0) on the road of `road` (the road
+    /// starts at time 0).
     pub fn new(params: &QuarterCarParams, road: &RoadParams) -> Result<Self, ParamError> {
         params.validate()?;
         let road = Road::new(road)?;
         let (a, b) = params.state_space();
-        let road_now = road.height(0.0);
+        let road_cached = road.height(0.0);
         Ok(QuarterCarSimulator {
             params: *params,
             road,
             system: LinearSystem::new(a, b),
             x: QuarterCarState::zeros(),
-            time: 0.0,
-            road_now,
+            road_time: 0.0,
+            road_cached,
         })
     }
 
@@ -257,29 +262,33 @@ impl QuarterCarSimulator {
         &self.system
     }
 
-    /// Time since the start, s.
-    pub fn time(&self) -> f64 {
-        self.time
-    }
-
     /// The state `[z_u, z_s, z_f, z_u', z_s', z_f']`.
     pub fn state(&self) -> &QuarterCarState {
         &self.x
     }
 
-    /// Replaces the state and the time (restoring a saved FMU state).
-    pub fn set_state(&mut self, x: QuarterCarState, time: f64) {
+    /// Replaces the state (restoring a saved FMU state, or Model Exchange's
+    /// `fmi2SetContinuousStates`).
+    pub fn set_state(&mut self, x: QuarterCarState) {
         self.x = x;
-        self.time = time;
-        self.road_now = self.road.height(time);
     }
 
-    /// The road height under the tyre now: the generated one, or `external` in external mode.
-    pub fn road_height(&self, external: f64) -> f64 {
+    /// The generated road height at `t` (the cached value at the end of the last step).
+    fn generated(&self, t: f64) -> f64 {
+        if t == self.road_time {
+            self.road_cached
+        } else {
+            self.road.height(t)
+        }
+    }
+
+    /// The road height under the tyre at `t`: the generated one, or `external` in external
+    /// mode.
+    pub fn road_height(&self, t: f64, external: f64) -> f64 {
         if self.road.is_external() {
             external
         } else {
-            self.road_now
+            self.generated(t)
         }
     }
 
@@ -287,32 +296,34 @@ impl QuarterCarSimulator {
         SVector::<f64, QUARTER_CAR_INPUTS>::new(road, loads.fz)
     }
 
-    /// Advances by `h` (> 0, finite) with `loads` and the external road height held.
-    pub fn step(&mut self, h: f64, loads: &SeatLoads, external_road: f64) {
-        let end = self.time + h;
+    /// Advances from `t` by `h` (> 0, finite) with `loads` and the external road height held.
+    pub fn step(&mut self, t: f64, h: f64, loads: &SeatLoads, external_road: f64) {
+        let end = t + h;
         let generated_end = self.road.height(end);
         let road_end = if self.road.is_external() {
             external_road
         } else {
             generated_end
         };
-        let u0 = self.input(self.road_height(external_road), loads);
+        let u0 = self.input(self.road_height(t, external_road), loads);
         let u1 = self.input(road_end, loads);
         self.x = self.system.step(&self.x, &u0, &u1, h);
-        self.time = end;
-        self.road_now = generated_end;
+        self.road_time = end;
+        self.road_cached = generated_end;
     }
 
-    /// The state derivative now for the given load and external road height.
-    pub fn derivative(&self, loads: &SeatLoads, external_road: f64) -> QuarterCarState {
-        self.system
-            .derivative(&self.x, &self.input(self.road_height(external_road), loads))
+    /// The state derivative at `t` for the given load and external road height.
+    pub fn derivative(&self, t: f64, loads: &SeatLoads, external_road: f64) -> QuarterCarState {
+        self.system.derivative(
+            &self.x,
+            &self.input(self.road_height(t, external_road), loads),
+        )
     }
 
-    /// The seat motion now: seat_z and its rate from the state, seat_az from the seat frame's
-    /// equation with the current load; the fore-and-aft and pitch entries are 0.
-    pub fn seat_motion(&self, loads: &SeatLoads, external_road: f64) -> SeatMotion {
-        let xd = self.derivative(loads, external_road);
+    /// The seat motion at `t`: seat_z and its rate from the state, seat_az from the seat
+    /// frame's equation with the current load; the fore-and-aft and pitch entries are 0.
+    pub fn seat_motion(&self, t: f64, loads: &SeatLoads, external_road: f64) -> SeatMotion {
+        let xd = self.derivative(t, loads, external_road);
         SeatMotion {
             z: self.x[2],
             vz: self.x[5],
@@ -382,10 +393,10 @@ mod tests {
         assert!((eq[0] - loads.fz / p.tyre_stiffness).abs() < 1e-12);
         assert!((eq[1] - loads.fz * (1.0 / 2e5 + 1.0 / 2e4)).abs() < 1e-12);
         // And the stepping converges there (large exact steps).
-        for _ in 0..50 {
-            sim.step(1.0, &loads, 0.0);
+        for k in 0..50 {
+            sim.step(k as f64, 1.0, &loads, 0.0);
         }
-        let motion = sim.seat_motion(&loads, 0.0);
+        let motion = sim.seat_motion(50.0, &loads, 0.0);
         assert!((motion.z - seat).abs() < 1e-9 * seat.abs(), "{}", motion.z);
         assert!(motion.vz.abs() < 1e-12 && motion.az.abs() < 1e-9);
         // Hand value: 750 N (1/2e5 + 1/2e4 + 1/1e6) = 42.0 mm down.
@@ -438,14 +449,17 @@ mod tests {
                 let h = 1.0 / (f * per_period as f64);
                 let settle = (12.0 / h) as usize;
                 let (mut in_phase, mut quadrature) = (0.0, 0.0);
+                let mut t = 0.0;
                 for _ in 0..settle {
-                    sim.step(h, &loads, 0.0);
+                    sim.step(t, h, &loads, 0.0);
+                    t += h;
                 }
                 let n = 20 * per_period;
                 for _ in 0..n {
-                    sim.step(h, &loads, 0.0);
-                    let phase = 2.0 * PI * f * sim.time();
-                    let z = sim.seat_motion(&loads, 0.0).z;
+                    sim.step(t, h, &loads, 0.0);
+                    t += h;
+                    let phase = 2.0 * PI * f * t;
+                    let z = sim.seat_motion(t, &loads, 0.0).z;
                     in_phase += z * phase.sin();
                     quadrature += z * phase.cos();
                 }
@@ -486,10 +500,12 @@ mod tests {
         let h = 2e-3;
         let loads = SeatLoads::default();
         let (mut sum_sq, mut count) = (0.0, 0);
+        let mut t = 0.0;
         for k in 0..100_000 {
-            sim.step(h, &loads, 0.0);
+            sim.step(t, h, &loads, 0.0);
+            t += h;
             if k >= 1_000 {
-                sum_sq += sim.seat_motion(&loads, 0.0).az.powi(2);
+                sum_sq += sim.seat_motion(t, &loads, 0.0).az.powi(2);
                 count += 1;
             }
         }
@@ -520,9 +536,9 @@ mod tests {
             fz,
             ..SeatLoads::default()
         };
-        let still = sim.seat_motion(&load(0.0), 0.03);
+        let still = sim.seat_motion(0.0, &load(0.0), 0.03);
         assert_eq!(still.az, 0.0); // the road acts on the unsprung mass only
-        let pushed = sim.seat_motion(&load(50.0), 0.03);
+        let pushed = sim.seat_motion(0.0, &load(50.0), 0.03);
         assert!((pushed.az - 50.0 / 10.0).abs() < 1e-12);
         assert_eq!((pushed.z, pushed.vz), (0.0, 0.0));
         assert_eq!((pushed.x, pushed.pitch, pushed.ax), (0.0, 0.0, 0.0));
@@ -536,15 +552,18 @@ mod tests {
             fz: 12.0,
             ..SeatLoads::default()
         };
+        let mut t = 0.0;
         for _ in 0..700 {
-            a.step(1e-3, &loads, 0.0);
+            a.step(t, 1e-3, &loads, 0.0);
+            t += 1e-3;
         }
         let mut b = QuarterCarSimulator::new(&QuarterCarParams::DEFAULT, &RoadParams::defaults())
             .expect("valid");
-        b.set_state(*a.state(), a.time());
+        b.set_state(*a.state());
         for _ in 0..300 {
-            a.step(1e-3, &loads, 0.0);
-            b.step(1e-3, &loads, 0.0);
+            a.step(t, 1e-3, &loads, 0.0);
+            b.step(t, 1e-3, &loads, 0.0);
+            t += 1e-3;
         }
         assert_eq!(a.state(), b.state());
     }

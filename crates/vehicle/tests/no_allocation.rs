@@ -35,13 +35,18 @@ fn stepping_allocates_nothing_even_on_a_cache_miss() {
         let mut half =
             Box::new(HalfCarSimulator::new(&HalfCarParams::DEFAULT, &road).expect("valid"));
         let before = allocations();
+        let mut t = 0.0;
         for i in 0..40 {
             // 20 distinct step sizes: misses, evictions and hits.
             let h = 1e-3 * (1 + i % 20) as f64;
-            quarter.step(h, &loads, 0.01);
-            half.step(h, &loads, [0.01, -0.01]);
-            let _ = quarter.seat_motion(&loads, 0.01);
-            let _ = half.seat_motion(&loads, [0.01, -0.01]);
+            quarter.step(t, h, &loads, 0.01);
+            half.step(t, h, &loads, [0.01, -0.01]);
+            t += h;
+            let _ = quarter.seat_motion(t, &loads, 0.01);
+            let _ = half.seat_motion(t, &loads, [0.01, -0.01]);
+            // Model Exchange evaluates off the step ends too.
+            let _ = quarter.derivative(t - 0.5 * h, &loads, 0.01);
+            let _ = half.derivative(t - 0.5 * h, &loads, [0.01, -0.01]);
         }
         assert_eq!(
             allocations() - before,

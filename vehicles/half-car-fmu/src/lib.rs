@@ -204,11 +204,11 @@ impl HalfCarSeat {
         [values[vars.road_z], values[vars.road_z_rear_input]]
     }
 
-    fn write_outputs(&self, vars: &HalfCarVars, values: &mut [f64]) {
+    fn write_outputs(&self, vars: &HalfCarVars, values: &mut [f64], t: f64) {
         let loads = Self::loads(vars, values);
         let external = Self::external_road(vars, values);
-        let m = self.sim.seat_motion(&loads, external);
-        let [front_road, rear_road] = self.sim.road_heights(external);
+        let m = self.sim.seat_motion(t, &loads, external);
+        let [front_road, rear_road] = self.sim.road_heights(t, external);
         let x = self.sim.state();
         let p = self.sim.params();
         let out = [
@@ -381,24 +381,30 @@ impl Model for HalfCarSeat {
         values[vars.wheelbase] = vehicle.wheelbase();
         values[vars.rear_wheel_delay] = sim.rear_delay();
         let model = HalfCarSeat { sim };
-        model.write_outputs(vars, values);
+        model.write_outputs(vars, values, 0.0);
         Ok(model)
     }
 
-    fn calculate_outputs(&mut self, vars: &HalfCarVars, values: &mut [f64]) {
-        self.write_outputs(vars, values);
+    fn calculate_outputs(&mut self, vars: &HalfCarVars, values: &mut [f64], t: f64) {
+        self.write_outputs(vars, values, t);
     }
 
-    fn do_step(&mut self, vars: &HalfCarVars, values: &mut [f64], h: f64) -> Result<(), String> {
+    fn do_step(
+        &mut self,
+        vars: &HalfCarVars,
+        values: &mut [f64],
+        t: f64,
+        h: f64,
+    ) -> Result<(), String> {
         let loads = Self::loads(vars, values);
         let external = Self::external_road(vars, values);
-        let before = (*self.sim.state(), self.sim.time());
-        self.sim.step(h, &loads, external);
+        let before = *self.sim.state();
+        self.sim.step(t, h, &loads, external);
         if !self.sim.state().iter().all(|s| s.is_finite()) {
-            self.sim.set_state(before.0, before.1);
+            self.sim.set_state(before);
             return Err("the vehicle state is no longer finite (non-finite inputs?)".into());
         }
-        self.write_outputs(vars, values);
+        self.write_outputs(vars, values, t + h);
         Ok(())
     }
 
@@ -406,19 +412,18 @@ impl Model for HalfCarSeat {
         for s in self.sim.state().iter() {
             out.extend_from_slice(&s.to_le_bytes());
         }
-        out.extend_from_slice(&self.sim.time().to_le_bytes());
     }
 
     fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let expected = 8 * (HALF_CAR_STATES + 1);
+        let expected = 8 * HALF_CAR_STATES;
         if bytes.len() != expected {
             return Err(format!(
-                "half-car state must be {expected} bytes ({HALF_CAR_STATES} states and the \
-                 time, f64), got {}",
+                "half-car state must be {expected} bytes ({HALF_CAR_STATES} states, f64; the \
+                 time is the FMU's), got {}",
                 bytes.len()
             ));
         }
-        let mut numbers = [0.0; HALF_CAR_STATES + 1];
+        let mut numbers = [0.0; HALF_CAR_STATES];
         for (i, chunk) in bytes.chunks_exact(8).enumerate() {
             let value = f64::from_le_bytes(chunk.try_into().expect("8 bytes"));
             if !value.is_finite() {
@@ -426,8 +431,8 @@ impl Model for HalfCarSeat {
             }
             numbers[i] = value;
         }
-        let x = HalfCarState::from_column_slice(&numbers[..HALF_CAR_STATES]);
-        self.sim.set_state(x, numbers[HALF_CAR_STATES]);
+        let x = HalfCarState::from_column_slice(&numbers);
+        self.sim.set_state(x);
         Ok(())
     }
 }
@@ -551,8 +556,10 @@ mod tests {
         assert!((values[vr("rear_wheel_delay")] - 2.7 / 20.0).abs() < 1e-15);
         assert!((values[vr("wheelbase")] - 2.7).abs() < 1e-15);
         let mut peak = [0.0f64; 3];
-        for _ in 0..5_000 {
-            model.do_step(&vars, &mut values, 1e-3).expect("step");
+        for k in 0..5_000 {
+            model
+                .do_step(&vars, &mut values, k as f64 * 1e-3, 1e-3)
+                .expect("step");
             for (p, name) in peak.iter_mut().zip(["seat_x", "seat_z", "seat_pitch"]) {
                 *p = p.max(values[vr(name)].abs());
             }
@@ -572,9 +579,11 @@ mod tests {
         values[vr("speed")] = 10.0;
         let mut model = HalfCarSeat::initialize(&vars, &mut values).expect("valid");
         let (mut front_t, mut rear_t) = (None, None);
-        for _ in 0..3_000 {
-            model.do_step(&vars, &mut values, 1e-3).expect("step");
-            let t = model.sim.time();
+        for k in 0..3_000 {
+            model
+                .do_step(&vars, &mut values, k as f64 * 1e-3, 1e-3)
+                .expect("step");
+            let t = (k + 1) as f64 * 1e-3;
             if values[vr("road_z_front")] > 0.0 && front_t.is_none() {
                 front_t = Some(t);
             }
@@ -594,17 +603,22 @@ mod tests {
     fn saved_state_restores_the_trajectory() {
         let (vars, mut values) = start_values();
         let mut model = HalfCarSeat::initialize(&vars, &mut values).expect("valid");
-        for _ in 0..500 {
-            model.do_step(&vars, &mut values, 1e-3).expect("step");
+        for k in 0..500 {
+            model
+                .do_step(&vars, &mut values, k as f64 * 1e-3, 1e-3)
+                .expect("step");
         }
         let mut bytes = Vec::new();
         model.save_state(&mut bytes);
         let mut copy_values = values.clone();
         let mut copy = HalfCarSeat::initialize(&vars, &mut copy_values).expect("valid");
         copy.load_state(&bytes).expect("restore");
-        for _ in 0..500 {
-            model.do_step(&vars, &mut values, 1e-3).expect("step");
-            copy.do_step(&vars, &mut copy_values, 1e-3).expect("step");
+        for k in 500..1000 {
+            model
+                .do_step(&vars, &mut values, k as f64 * 1e-3, 1e-3)
+                .expect("step");
+            copy.do_step(&vars, &mut copy_values, k as f64 * 1e-3, 1e-3)
+                .expect("step");
         }
         assert_eq!(values, copy_values);
         assert!(copy.load_state(&[0u8; 8]).is_err());

@@ -140,12 +140,12 @@ impl QuarterCarSeat {
         }
     }
 
-    fn write_outputs(&self, vars: &QuarterCarVars, values: &mut [f64]) {
+    fn write_outputs(&self, vars: &QuarterCarVars, values: &mut [f64], t: f64) {
         let loads = Self::loads(vars, values);
         let external = values[vars.road_z];
-        let m = self.sim.seat_motion(&loads, external);
+        let m = self.sim.seat_motion(t, &loads, external);
         let x = self.sim.state();
-        let xd = self.sim.derivative(&loads, external);
+        let xd = self.sim.derivative(t, &loads, external);
         let out = [
             m.x,
             m.z,
@@ -156,7 +156,7 @@ impl QuarterCarSeat {
             m.ax,
             m.az,
             m.pitch_acc,
-            self.sim.road_height(external),
+            self.sim.road_height(t, external),
             x[1],
             x[0],
             xd[4],
@@ -277,23 +277,29 @@ impl Model for QuarterCarSeat {
         values[vars.road_gd_n0] = road.class.gd_n0();
         values[vars.road_rms] = road.iso8608_rms();
         let model = QuarterCarSeat { sim };
-        model.write_outputs(vars, values);
+        model.write_outputs(vars, values, 0.0);
         Ok(model)
     }
 
-    fn calculate_outputs(&mut self, vars: &QuarterCarVars, values: &mut [f64]) {
-        self.write_outputs(vars, values);
+    fn calculate_outputs(&mut self, vars: &QuarterCarVars, values: &mut [f64], t: f64) {
+        self.write_outputs(vars, values, t);
     }
 
-    fn do_step(&mut self, vars: &QuarterCarVars, values: &mut [f64], h: f64) -> Result<(), String> {
+    fn do_step(
+        &mut self,
+        vars: &QuarterCarVars,
+        values: &mut [f64],
+        t: f64,
+        h: f64,
+    ) -> Result<(), String> {
         let loads = Self::loads(vars, values);
-        let before = (*self.sim.state(), self.sim.time());
-        self.sim.step(h, &loads, values[vars.road_z]);
+        let before = *self.sim.state();
+        self.sim.step(t, h, &loads, values[vars.road_z]);
         if !self.sim.state().iter().all(|s| s.is_finite()) {
-            self.sim.set_state(before.0, before.1);
+            self.sim.set_state(before);
             return Err("the vehicle state is no longer finite (non-finite inputs?)".into());
         }
-        self.write_outputs(vars, values);
+        self.write_outputs(vars, values, t + h);
         Ok(())
     }
 
@@ -301,19 +307,18 @@ impl Model for QuarterCarSeat {
         for s in self.sim.state().iter() {
             out.extend_from_slice(&s.to_le_bytes());
         }
-        out.extend_from_slice(&self.sim.time().to_le_bytes());
     }
 
     fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let expected = 8 * (QUARTER_CAR_STATES + 1);
+        let expected = 8 * QUARTER_CAR_STATES;
         if bytes.len() != expected {
             return Err(format!(
-                "quarter-car state must be {expected} bytes ({QUARTER_CAR_STATES} states and \
-                 the time, f64), got {}",
+                "quarter-car state must be {expected} bytes ({QUARTER_CAR_STATES} states, f64; \
+                 the time is the FMU's), got {}",
                 bytes.len()
             ));
         }
-        let mut numbers = [0.0; QUARTER_CAR_STATES + 1];
+        let mut numbers = [0.0; QUARTER_CAR_STATES];
         for (i, chunk) in bytes.chunks_exact(8).enumerate() {
             let value = f64::from_le_bytes(chunk.try_into().expect("8 bytes"));
             if !value.is_finite() {
@@ -321,8 +326,8 @@ impl Model for QuarterCarSeat {
             }
             numbers[i] = value;
         }
-        let x = QuarterCarState::from_column_slice(&numbers[..QUARTER_CAR_STATES]);
-        self.sim.set_state(x, numbers[QUARTER_CAR_STATES]);
+        let x = QuarterCarState::from_column_slice(&numbers);
+        self.sim.set_state(x);
         Ok(())
     }
 }
@@ -439,7 +444,9 @@ mod tests {
         let h = 1e-3;
         let (mut sum_sq, mut sprung_sq, mut n) = (0.0, 0.0, 0);
         for k in 0..10_000 {
-            model.do_step(&vars, &mut values, h).expect("step");
+            model
+                .do_step(&vars, &mut values, k as f64 * h, h)
+                .expect("step");
             if k >= 2_000 {
                 sum_sq += values[vr("seat_az")].powi(2);
                 sprung_sq += values[vr("sprung_az")].powi(2);
@@ -465,8 +472,10 @@ mod tests {
         values[vr("road_mode")] = 4.0; // external
         let mut model = QuarterCarSeat::initialize(&vars, &mut values).expect("valid");
         values[vr("seat_Fz")] = 500.0;
-        for _ in 0..40 {
-            model.do_step(&vars, &mut values, 0.5).expect("step");
+        for k in 0..40 {
+            model
+                .do_step(&vars, &mut values, k as f64 * 0.5, 0.5)
+                .expect("step");
         }
         let expected = 500.0 * (1.0 / 2e5 + 1.0 / 2e4 + 1.0 / 1e6);
         assert!((values[vr("seat_z")] - expected).abs() < 1e-9 * expected);
@@ -479,10 +488,12 @@ mod tests {
         values[vr("road_mode")] = 4.0;
         let mut model = QuarterCarSeat::initialize(&vars, &mut values).expect("valid");
         values[vr("road_z")] = 0.02;
-        model.calculate_outputs(&vars, &mut values);
+        model.calculate_outputs(&vars, &mut values, 0.0);
         assert_eq!(values[vr("road_z_front")], 0.02);
-        for _ in 0..20 {
-            model.do_step(&vars, &mut values, 1.0).expect("step");
+        for k in 0..20 {
+            model
+                .do_step(&vars, &mut values, k as f64 * 1.0, 1.0)
+                .expect("step");
         }
         assert!((values[vr("seat_z")] - 0.02).abs() < 1e-9);
     }
@@ -491,17 +502,22 @@ mod tests {
     fn saved_state_restores_the_trajectory() {
         let (vars, mut values) = start_values();
         let mut model = QuarterCarSeat::initialize(&vars, &mut values).expect("valid");
-        for _ in 0..500 {
-            model.do_step(&vars, &mut values, 1e-3).expect("step");
+        for k in 0..500 {
+            model
+                .do_step(&vars, &mut values, k as f64 * 1e-3, 1e-3)
+                .expect("step");
         }
         let mut bytes = Vec::new();
         model.save_state(&mut bytes);
         let mut copy_values = values.clone();
         let mut copy = QuarterCarSeat::initialize(&vars, &mut copy_values).expect("valid");
         copy.load_state(&bytes).expect("restore");
-        for _ in 0..500 {
-            model.do_step(&vars, &mut values, 1e-3).expect("step");
-            copy.do_step(&vars, &mut copy_values, 1e-3).expect("step");
+        for k in 500..1000 {
+            model
+                .do_step(&vars, &mut values, k as f64 * 1e-3, 1e-3)
+                .expect("step");
+            copy.do_step(&vars, &mut copy_values, k as f64 * 1e-3, 1e-3)
+                .expect("step");
         }
         assert_eq!(values, copy_values);
         assert!(copy.load_state(&bytes[..10]).is_err());
