@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuarterCarSeat" guid="{762746cb-68b6-290c-fb28-ef7139999da0}" description="Quarter car (unsprung mass on the tyre, sprung cab floor on the suspension, seat frame on a seat suspension) on a built-in road (ISO 8608 class A-H, sine, half-cosine bump or external input): the occupant&apos;s seat load in, the seat motion out (seatvib seat port). Linear, exact stepping." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="QuarterCarSeat" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="QuarterCarSeat" guid="{5df973ae-3b2a-33be-4e1b-2084c4915050}" description="Quarter car (unsprung mass on the tyre, sprung cab floor on the suspension, seat frame on a seat suspension) on a built-in road (ISO 8608 class A-H, sine, half-cosine bump or external input): the occupant&apos;s seat load in, the seat motion out (seatvib seat port). Linear, exact stepping." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="QuarterCarSeat" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="QuarterCarSeat" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -173,7 +174,7 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="seat_vz" valueReference="29" description="Seat vertical velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real derivative="27" unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="seat_pitch_rate" valueReference="30" description="Seat pitch rate (always 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
@@ -182,7 +183,7 @@
       <Real unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <ScalarVariable name="seat_az" valueReference="32" description="Absolute seat vertical acceleration (without g; feeds through from seat_Fz)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2" displayUnit="g"/>
+      <Real derivative="30" unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <ScalarVariable name="seat_pitch_acc" valueReference="33" description="Seat pitch acceleration (always 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
@@ -197,7 +198,7 @@
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="sprung_az" valueReference="37" description="Absolute sprung mass vertical acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2" displayUnit="g"/>
+      <Real derivative="44" unit="m/s2" displayUnit="g"/>
     </ScalarVariable>
     <ScalarVariable name="suspension_deflection" valueReference="38" description="Suspension deflection sprung_z - unsprung_z (extension +)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
@@ -211,25 +212,42 @@
     <ScalarVariable name="road_rms" valueReference="41" description="Standard deviation of the ISO 8608 road of road_class over n_min..n_max" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <ScalarVariable name="unsprung_vz" valueReference="42" description="Unsprung mass vertical velocity (a continuous state in Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="37" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="sprung_vz" valueReference="43" description="Sprung mass vertical velocity (a continuous state in Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="36" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="unsprung_az" valueReference="44" description="Absolute unsprung mass vertical acceleration (the derivative of unsprung_vz)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="43" unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
       <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
+      <Unknown index="27" dependencies="27" dependenciesKind="dependent"/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
+      <Unknown index="30" dependencies="30" dependenciesKind="dependent"/>
       <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies="23" dependenciesKind="dependent"/>
+      <Unknown index="33" dependencies="23 27 30 36 44" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies="25" dependenciesKind="dependent"/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
+      <Unknown index="36" dependencies="36" dependenciesKind="dependent"/>
+      <Unknown index="37" dependencies="37" dependenciesKind="dependent"/>
+      <Unknown index="38" dependencies="27 30 36 37 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="36 37" dependenciesKind="dependent dependent"/>
+      <Unknown index="40" dependencies="27 36" dependenciesKind="dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="43" dependencies="43" dependenciesKind="dependent"/>
+      <Unknown index="44" dependencies="44" dependenciesKind="dependent"/>
+      <Unknown index="30" dependencies="30" dependenciesKind="dependent"/>
+      <Unknown index="45" dependencies="25 36 37 43 44" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="27 30 36 37 43 44" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="23 27 30 36 44" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -248,6 +266,9 @@
       <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 25" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,8 +8,8 @@
 
 use seatvib_control::{design, rule_poles, ControlLaw, Placement, PoleSpec};
 use seatvib_fmi2::{
-    DefaultExperiment, EnumType, Model, ModelInfo, TableBuilder, VarType, Variability,
-    Variable as Var,
+    Capabilities, DefaultExperiment, EnumType, Known, Model, ModelInfo, TableBuilder, Unknown,
+    VarType, Variability, Variable as Var,
 };
 use seatvib_model::{Complex, LinearModel, Params, N_PARAMS, PARAMETERS};
 
@@ -115,6 +115,10 @@ pub struct ControllerVars {
 #[derive(Clone, Debug)]
 pub struct Controller {
     law: ControlLaw,
+    /// At the last evaluation: the controller was enabled, and which axes were clipped (the
+    /// partial derivatives of a clipped or disabled axis are 0).
+    enabled: bool,
+    clipped: [bool; 3],
 }
 
 /// Unit of gain entry (row, column): actuator unit per state unit.
@@ -149,6 +153,8 @@ impl Controller {
             ([0.0; 3], [false; 3])
         };
         values[v.forces..v.forces + 3].copy_from_slice(&forces);
+        self.enabled = enabled;
+        self.clipped = clipped;
         for (i, &c) in clipped.iter().enumerate() {
             values[v.saturated + i] = f64::from(u8::from(c));
         }
@@ -178,6 +184,40 @@ impl Model for Controller {
         },
         enum_types: &[&POLE_MODE, &PLACEMENT],
     };
+
+    /// Model Exchange with no continuous states: the forces are a direct (static) function
+    /// of the inputs. The saturation is a documented non-smooth output: in ME the forces are
+    /// the clipped law at the current inputs (continuous, with a kink at |F| = limit) and the
+    /// `*_saturated` flags report the last evaluation; there are no event indicators.
+    const CAPABILITIES: Capabilities = Capabilities {
+        model_exchange: true,
+        directional_derivatives: true,
+        ..Capabilities::CO_SIMULATION
+    };
+
+    /// d force / d input of the law u = -K (x - [T s; 0]) (T: x1 <- xs, z1 <- zs, theta1 and
+    /// theta2 <- thetas), 0 on an axis that is clipped or when the controller is disabled.
+    fn partial(&self, v: &ControllerVars, unknown: Unknown, known: Known) -> Option<f64> {
+        let Unknown::Output(out) = unknown else {
+            return None;
+        };
+        let axis = out.checked_sub(v.forces).filter(|&i| i < 3)?;
+        let Known::Input(input) = known else {
+            return None;
+        };
+        let active = self.enabled && !self.clipped[axis];
+        let k = |col: usize| self.law.gain[(axis, col)];
+        let value = if let Some(j) = input.checked_sub(v.states).filter(|&j| j < 10) {
+            -k(j)
+        } else {
+            match input.checked_sub(v.seat).filter(|&j| j < 3)? {
+                0 => k(0),
+                1 => k(1),
+                _ => k(2) + k(3),
+            }
+        };
+        Some(if active { value } else { 0.0 })
+    }
 
     fn declare(t: &mut TableBuilder) -> ControllerVars {
         let params = t.add_all(PARAMETERS.iter().map(|p| {
@@ -385,7 +425,11 @@ impl Model for Controller {
         let mut limits = [0.0; 3];
         limits.copy_from_slice(&values[v.limits..v.limits + 3]);
         let law = ControlLaw::try_new(designed.gain, limits).map_err(|e| e.to_string())?;
-        let mut controller = Controller { law };
+        let mut controller = Controller {
+            law,
+            enabled: false,
+            clipped: [false; 3],
+        };
         controller.calculate_outputs(v, values, 0.0);
         Ok(controller)
     }

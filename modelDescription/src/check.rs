@@ -369,11 +369,17 @@ fn check_dependencies(desc: &Description, v: &Variable, p: &mut impl FnMut(Strin
     if v.depends_on.is_empty() {
         return;
     }
-    if !matches!(
-        v.causality,
-        Causality::Output | Causality::CalculatedParameter
-    ) {
-        p("only outputs and calculated parameters declare dependencies".into());
+    let is_derivative = desc
+        .derivatives
+        .iter()
+        .any(|&d| desc.variables.get(d).is_some_and(|d| d.name == v.name));
+    if !is_derivative
+        && !matches!(
+            v.causality,
+            Causality::Output | Causality::CalculatedParameter
+        )
+    {
+        p("only outputs, state derivatives and calculated parameters declare dependencies".into());
         return;
     }
     let mut seen = HashSet::new();

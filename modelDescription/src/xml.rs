@@ -310,8 +310,14 @@ fn render_structure(desc: &Description, x: &mut String) {
     let outputs: Vec<usize> = (0..vars.len())
         .filter(|&i| vars[i].causality == Causality::Output)
         .collect();
+    // ME: the continuous states and their derivatives are initial unknowns too (FMI 2.0.5
+    // section 2.2.8), also when they are local variables.
     let initial: Vec<usize> = (0..vars.len())
-        .filter(|&i| is_initial_unknown(&vars[i]))
+        .filter(|&i| {
+            is_initial_unknown(&vars[i])
+                || ((desc.states.contains(&i) || desc.derivatives.contains(&i))
+                    && vars[i].initial == Some(seatvib_fmi2::Initial::Calculated))
+        })
         .collect();
     if outputs.is_empty() && initial.is_empty() {
         x.push_str("  <ModelStructure/>\n");

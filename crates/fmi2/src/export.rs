@@ -1165,12 +1165,75 @@ macro_rules! fmi2_typed_symbols {
     };
 }
 
-/// Exports the FMI 2.0 functions for a model type (the 34 common and Co-Simulation
-/// functions, and the 18 Model Exchange ones: one binary serves both interfaces; a model
-/// without [`crate::Capabilities::model_exchange`] refuses `fmi2Instantiate` as ME), plus
-/// `pub fn description()` returning its [`crate::Description`].
+/// The common and Co-Simulation functions (one line per symbol), expanded inside
+/// [`crate::export_fmu!`]'s module, where `M`, `x`, `Fun`, `CAPS` and `SHARED_TABLE` are defined.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi2_common_symbols {
+    () => {
+        $crate::fmi2_symbols! {
+                fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status = x::set_debug_logging::<M>(c, on, n, cats);
+                fmi2Instantiate(name: fmi2String, kind: fmi2Type, guid: fmi2String, resources: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging_on: fmi2Boolean) -> fmi2Component = x::instantiate::<M>(&SHARED_TABLE, name, kind, guid, resources, functions, visible, logging_on);
+                fmi2FreeInstance(c: fmi2Component) -> () = x::free_instance::<M>(c);
+                fmi2SetupExperiment(c: fmi2Component, tol_defined: fmi2Boolean, tol: fmi2Real, start: fmi2Real, stop_defined: fmi2Boolean, stop: fmi2Real) -> fmi2Status = x::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop);
+                fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status = x::enter_initialization_mode::<M>(c);
+                fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status = x::exit_initialization_mode::<M>(c);
+                fmi2Terminate(c: fmi2Component) -> fmi2Status = x::terminate::<M>(c);
+                fmi2Reset(c: fmi2Component) -> fmi2Status = x::reset::<M>(c);
+                fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status = x::get_fmu_state::<M>(c, s);
+                fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status = x::set_fmu_state::<M>(c, s);
+                fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status = x::free_fmu_state::<M>(c, s);
+                fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status = x::serialized_fmu_state_size::<M>(c, s, size);
+                fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status = x::serialize_fmu_state::<M>(c, s, bytes, size);
+                fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> fmi2Status = x::de_serialize_fmu_state::<M>(c, bytes, size, s);
+                fmi2GetDirectionalDerivative(c: fmi2Component, unknown: *const fmi2ValueReference, n_unknown: usize, known: *const fmi2ValueReference, n_known: usize, dv_known: *const fmi2Real, dv_unknown: *mut fmi2Real) -> fmi2Status = x::get_directional_derivative::<M>(c, unknown, n_unknown, known, n_known, dv_known, dv_unknown);
+                // Co-Simulation.
+                fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _v: *const fmi2Real) -> fmi2Status = x::unsupported::<M>(c, "fmi2SetRealInputDerivatives", Fun::SetRealInputDerivatives, if CAPS.can_interpolate_inputs { "internal error" } else { "canInterpolateInputs is false" });
+                fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _v: *mut fmi2Real) -> fmi2Status = x::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", Fun::GetRealOutputDerivatives, if CAPS.max_output_derivative_order == 0 { "maxOutputDerivativeOrder is 0" } else { "internal error" });
+                fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean) -> fmi2Status = x::do_step::<M>(c, t, h, no_prior);
+                fmi2CancelStep(c: fmi2Component) -> fmi2Status = x::unsupported::<M>(c, "fmi2CancelStep", Fun::CancelStep, if CAPS.can_cancel_step { "internal error" } else { "steps complete synchronously; there is nothing to cancel" });
+                fmi2GetStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Status) -> fmi2Status = x::get_status::<M>(c, "fmi2GetStatus", kind, x::StatusQuery::Status(v));
+                fmi2GetRealStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status = x::get_status::<M>(c, "fmi2GetRealStatus", kind, x::StatusQuery::Real(v));
+                fmi2GetIntegerStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Integer) -> fmi2Status = x::get_status::<M>(c, "fmi2GetIntegerStatus", kind, x::StatusQuery::Integer(v));
+                fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status = x::get_status::<M>(c, "fmi2GetBooleanStatus", kind, x::StatusQuery::Boolean(v));
+                fmi2GetStringStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2String) -> fmi2Status = x::get_status::<M>(c, "fmi2GetStringStatus", kind, x::StatusQuery::String(v));
+        }
+    };
+}
+
+/// The Model Exchange functions, expanded inside [`crate::export_fmu!`]'s module.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi2_model_exchange_symbols {
+    () => {
+        $crate::fmi2_symbols! {
+                fmi2EnterEventMode(c: fmi2Component) -> fmi2Status = x::enter_mode::<M>(c, "fmi2EnterEventMode", Fun::EnterEventMode);
+                fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status = x::new_discrete_states::<M>(c, info);
+                fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status = x::enter_mode::<M>(c, "fmi2EnterContinuousTimeMode", Fun::EnterContinuousTimeMode);
+                fmi2CompletedIntegratorStep(c: fmi2Component, no_prior: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean) -> fmi2Status = x::completed_integrator_step::<M>(c, no_prior, enter_event_mode, terminate);
+                fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status = x::set_time::<M>(c, t);
+                fmi2SetContinuousStates(c: fmi2Component, xs: *const fmi2Real, nx: usize) -> fmi2Status = x::set_continuous_states::<M>(c, xs, nx);
+                fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status = x::get_state_array::<M>(c, x::StateArray::Derivatives, dx, nx);
+                fmi2GetEventIndicators(c: fmi2Component, z: *mut fmi2Real, ni: usize) -> fmi2Status = x::get_state_array::<M>(c, x::StateArray::EventIndicators, z, ni);
+                fmi2GetContinuousStates(c: fmi2Component, xs: *mut fmi2Real, nx: usize) -> fmi2Status = x::get_state_array::<M>(c, x::StateArray::States, xs, nx);
+                fmi2GetNominalsOfContinuousStates(c: fmi2Component, xn: *mut fmi2Real, nx: usize) -> fmi2Status = x::get_state_array::<M>(c, x::StateArray::Nominals, xn, nx);
+        }
+    };
+}
+
+/// Exports the FMI 2.0 functions for a model type, plus `pub fn description()` returning its
+/// [`crate::Description`].
 ///
-/// Use once per FMU crate: `seatvib_fmi2::export_fmu!(MyModel);`
+/// `seatvib_fmi2::export_fmu!(MyModel);` exports the 34 common and Co-Simulation functions and
+/// the 18 Model Exchange ones (one binary serves both interfaces; a model without
+/// [`crate::Capabilities::model_exchange`] refuses an ME `fmi2Instantiate`).
+/// `seatvib_fmi2::export_fmu!(MyModel, CoSimulation);` exports only the 34 common and
+/// Co-Simulation functions, for a model that does not declare Model Exchange (a compile-time
+/// check ties this form to the model's `Capabilities`), so the exported symbols are exactly
+/// those of the declared interfaces. Caveat: a binary that links several FMU rlibs (the
+/// packager) links only if they all export the same symbol set, since rustc references every
+/// `#[no_mangle]` symbol of its dependencies and the linker then pulls one crate's object for
+/// the symbols another lacks. Use once per FMU crate.
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
@@ -1209,44 +1272,52 @@ macro_rules! export_fmu {
                 (fmi2GetString, fmi2SetString, fmi2String, get_string, set_string)
             }
 
-            $crate::fmi2_symbols! {
-                fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status = x::set_debug_logging::<M>(c, on, n, cats);
-                fmi2Instantiate(name: fmi2String, kind: fmi2Type, guid: fmi2String, resources: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging_on: fmi2Boolean) -> fmi2Component = x::instantiate::<M>(&SHARED_TABLE, name, kind, guid, resources, functions, visible, logging_on);
-                fmi2FreeInstance(c: fmi2Component) -> () = x::free_instance::<M>(c);
-                fmi2SetupExperiment(c: fmi2Component, tol_defined: fmi2Boolean, tol: fmi2Real, start: fmi2Real, stop_defined: fmi2Boolean, stop: fmi2Real) -> fmi2Status = x::setup_experiment::<M>(c, tol_defined, tol, start, stop_defined, stop);
-                fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status = x::enter_initialization_mode::<M>(c);
-                fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status = x::exit_initialization_mode::<M>(c);
-                fmi2Terminate(c: fmi2Component) -> fmi2Status = x::terminate::<M>(c);
-                fmi2Reset(c: fmi2Component) -> fmi2Status = x::reset::<M>(c);
-                fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status = x::get_fmu_state::<M>(c, s);
-                fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status = x::set_fmu_state::<M>(c, s);
-                fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status = x::free_fmu_state::<M>(c, s);
-                fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status = x::serialized_fmu_state_size::<M>(c, s, size);
-                fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status = x::serialize_fmu_state::<M>(c, s, bytes, size);
-                fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> fmi2Status = x::de_serialize_fmu_state::<M>(c, bytes, size, s);
-                fmi2GetDirectionalDerivative(c: fmi2Component, unknown: *const fmi2ValueReference, n_unknown: usize, known: *const fmi2ValueReference, n_known: usize, dv_known: *const fmi2Real, dv_unknown: *mut fmi2Real) -> fmi2Status = x::get_directional_derivative::<M>(c, unknown, n_unknown, known, n_known, dv_known, dv_unknown);
-                // Co-Simulation.
-                fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _v: *const fmi2Real) -> fmi2Status = x::unsupported::<M>(c, "fmi2SetRealInputDerivatives", Fun::SetRealInputDerivatives, if CAPS.can_interpolate_inputs { "internal error" } else { "canInterpolateInputs is false" });
-                fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _order: *const fmi2Integer, _v: *mut fmi2Real) -> fmi2Status = x::unsupported::<M>(c, "fmi2GetRealOutputDerivatives", Fun::GetRealOutputDerivatives, if CAPS.max_output_derivative_order == 0 { "maxOutputDerivativeOrder is 0" } else { "internal error" });
-                fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean) -> fmi2Status = x::do_step::<M>(c, t, h, no_prior);
-                fmi2CancelStep(c: fmi2Component) -> fmi2Status = x::unsupported::<M>(c, "fmi2CancelStep", Fun::CancelStep, if CAPS.can_cancel_step { "internal error" } else { "steps complete synchronously; there is nothing to cancel" });
-                fmi2GetStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Status) -> fmi2Status = x::get_status::<M>(c, "fmi2GetStatus", kind, x::StatusQuery::Status(v));
-                fmi2GetRealStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status = x::get_status::<M>(c, "fmi2GetRealStatus", kind, x::StatusQuery::Real(v));
-                fmi2GetIntegerStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Integer) -> fmi2Status = x::get_status::<M>(c, "fmi2GetIntegerStatus", kind, x::StatusQuery::Integer(v));
-                fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status = x::get_status::<M>(c, "fmi2GetBooleanStatus", kind, x::StatusQuery::Boolean(v));
-                fmi2GetStringStatus(c: fmi2Component, kind: fmi2StatusKind, v: *mut fmi2String) -> fmi2Status = x::get_status::<M>(c, "fmi2GetStringStatus", kind, x::StatusQuery::String(v));
-                // Model Exchange.
-                fmi2EnterEventMode(c: fmi2Component) -> fmi2Status = x::enter_mode::<M>(c, "fmi2EnterEventMode", Fun::EnterEventMode);
-                fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status = x::new_discrete_states::<M>(c, info);
-                fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status = x::enter_mode::<M>(c, "fmi2EnterContinuousTimeMode", Fun::EnterContinuousTimeMode);
-                fmi2CompletedIntegratorStep(c: fmi2Component, no_prior: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean) -> fmi2Status = x::completed_integrator_step::<M>(c, no_prior, enter_event_mode, terminate);
-                fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status = x::set_time::<M>(c, t);
-                fmi2SetContinuousStates(c: fmi2Component, xs: *const fmi2Real, nx: usize) -> fmi2Status = x::set_continuous_states::<M>(c, xs, nx);
-                fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status = x::get_state_array::<M>(c, x::StateArray::Derivatives, dx, nx);
-                fmi2GetEventIndicators(c: fmi2Component, z: *mut fmi2Real, ni: usize) -> fmi2Status = x::get_state_array::<M>(c, x::StateArray::EventIndicators, z, ni);
-                fmi2GetContinuousStates(c: fmi2Component, xs: *mut fmi2Real, nx: usize) -> fmi2Status = x::get_state_array::<M>(c, x::StateArray::States, xs, nx);
-                fmi2GetNominalsOfContinuousStates(c: fmi2Component, xn: *mut fmi2Real, nx: usize) -> fmi2Status = x::get_state_array::<M>(c, x::StateArray::Nominals, xn, nx);
+            $crate::fmi2_common_symbols!();
+            $crate::fmi2_model_exchange_symbols!();
+        }
+    };
+    ($model:ty, CoSimulation) => {
+        /// The static description (variables, GUID) of this FMU.
+        pub fn description() -> $crate::Description {
+            $crate::describe::<$model>()
+        }
+
+        /// The registration of the variable table the live instances share.
+        static SHARED_TABLE: $crate::instance::TableSlot<$model> =
+            $crate::instance::TableSlot::new();
+
+        #[allow(missing_docs)]
+        pub mod fmi2_exports {
+            use super::*;
+            use std::os::raw::c_char;
+            use $crate::export as x;
+            use $crate::ffi::*;
+            use $crate::machine::Function as Fun;
+            type M = $model;
+            const CAPS: $crate::Capabilities = <M as $crate::Model>::CAPABILITIES;
+
+            #[no_mangle]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                x::get_types_platform()
             }
+            #[no_mangle]
+            pub extern "C" fn fmi2GetVersion() -> *const c_char {
+                x::get_version()
+            }
+
+            $crate::fmi2_typed_symbols! {
+                (fmi2GetReal, fmi2SetReal, fmi2Real, get_real, set_real)
+                (fmi2GetInteger, fmi2SetInteger, fmi2Integer, get_integer, set_integer)
+                (fmi2GetBoolean, fmi2SetBoolean, fmi2Boolean, get_boolean, set_boolean)
+                (fmi2GetString, fmi2SetString, fmi2String, get_string, set_string)
+            }
+
+            const _: () = assert!(
+                !CAPS.model_exchange,
+                "export_fmu!(Model, CoSimulation) exports no Model Exchange functions, but the \
+                 model declares Capabilities::model_exchange: use export_fmu!(Model)"
+            );
+            $crate::fmi2_common_symbols!();
         }
     };
 }

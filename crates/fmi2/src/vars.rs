@@ -191,6 +191,26 @@ impl Variable {
         v
     }
 
+    /// A continuous Real local variable, calculated by the model (e.g. a Model Exchange state
+    /// or state derivative that is not an output).
+    pub fn local(
+        name: impl Into<Cow<'static, str>>,
+        unit: Option<&'static str>,
+        description: impl Into<Cow<'static, str>>,
+    ) -> Self {
+        let mut v = Self::new(
+            name,
+            VarType::Real,
+            Causality::Local,
+            Variability::Continuous,
+            Some(Initial::Calculated),
+            0.0,
+            description,
+        );
+        v.unit = unit;
+        v
+    }
+
     /// A fixed Real calculated parameter (read after initialisation).
     pub fn calculated_parameter(
         name: impl Into<Cow<'static, str>>,

@@ -13,7 +13,8 @@
 //! seat_My` (the plant's seat-load outputs).
 
 use seatvib_fmi2::{
-    DefaultExperiment, EnumType, Model, ModelInfo, TableBuilder, VarType, Variable as Var,
+    Capabilities, DefaultExperiment, EnumType, Known, Model, ModelInfo, TableBuilder, Unknown,
+    VarType, Variable as Var,
 };
 use seatvib_vehicle::doc::{parameter_table_rows, road_section_html};
 use seatvib_vehicle::{
@@ -123,7 +124,19 @@ pub struct QuarterCarVars {
     outputs: usize,
     road_gd_n0: usize,
     road_rms: usize,
+    /// Model Exchange: the rates and the acceleration of the states that are no outputs.
+    unsprung_vz: usize,
+    sprung_vz: usize,
+    unsprung_az: usize,
 }
+
+/// Positions in the output block (see [`OUTPUTS`]).
+const SEAT_Z: usize = 1;
+const SEAT_VZ: usize = 4;
+const SEAT_AZ: usize = 7;
+const SPRUNG_Z: usize = 10;
+const UNSPRUNG_Z: usize = 11;
+const SPRUNG_AZ: usize = 12;
 
 /// The quarter-car model behind the FMU.
 #[derive(Clone, Debug)]
@@ -140,30 +153,39 @@ impl QuarterCarSeat {
         }
     }
 
-    fn write_outputs(&self, vars: &QuarterCarVars, values: &mut [f64], t: f64) {
-        let loads = Self::loads(vars, values);
-        let external = values[vars.road_z];
-        let m = self.sim.seat_motion(t, &loads, external);
-        let x = self.sim.state();
-        let xd = self.sim.derivative(t, &loads, external);
-        let out = [
-            m.x,
-            m.z,
-            m.pitch,
-            m.vx,
-            m.vz,
-            m.pitch_rate,
-            m.ax,
-            m.az,
-            m.pitch_acc,
-            self.sim.road_height(t, external),
+    /// The output block as the linear function of the state `x`, its derivative `xd` and the
+    /// road height (the seat motion of [`QuarterCarSimulator::seat_motion`]: seat_z = z_f,
+    /// seat_vz = z_f', seat_az = z_f''; the fore-and-aft and pitch entries are 0).
+    fn output_block(x: &QuarterCarState, xd: &QuarterCarState, road: f64) -> [f64; 15] {
+        [
+            0.0,
+            x[2],
+            0.0,
+            0.0,
+            x[5],
+            0.0,
+            0.0,
+            xd[5],
+            0.0,
+            road,
             x[1],
             x[0],
             xd[4],
             x[1] - x[0],
             x[2] - x[1],
-        ];
+        ]
+    }
+
+    fn write_outputs(&self, vars: &QuarterCarVars, values: &mut [f64], t: f64) {
+        let loads = Self::loads(vars, values);
+        let external = values[vars.road_z];
+        let x = self.sim.state();
+        let xd = self.sim.derivative(t, &loads, external);
+        let out = Self::output_block(x, &xd, self.sim.road_height(t, external));
         values[vars.outputs..vars.outputs + OUTPUTS.len()].copy_from_slice(&out);
+        values[vars.unsprung_vz] = x[3];
+        values[vars.sprung_vz] = x[4];
+        values[vars.unsprung_az] = xd[3];
     }
 }
 
@@ -188,6 +210,85 @@ impl Model for QuarterCarSeat {
         },
         enum_types: &[&ROAD_MODE, &ROAD_CLASS],
     };
+
+    const CAPABILITIES: Capabilities = Capabilities {
+        model_exchange: true,
+        directional_derivatives: true,
+        ..Capabilities::CO_SIMULATION
+    };
+
+    /// x = [z_u, z_s, z_f, z_u', z_s', z_f']: unsprung_z, sprung_z, seat_z, unsprung_vz,
+    /// sprung_vz, seat_vz.
+    fn state_vars(v: &QuarterCarVars) -> Vec<usize> {
+        let o = v.outputs;
+        vec![
+            o + UNSPRUNG_Z,
+            o + SPRUNG_Z,
+            o + SEAT_Z,
+            v.unsprung_vz,
+            v.sprung_vz,
+            o + SEAT_VZ,
+        ]
+    }
+
+    /// x' = [z_u', z_s', z_f', z_u'', z_s'', z_f'']: unsprung_vz, sprung_vz, seat_vz,
+    /// unsprung_az, sprung_az, seat_az.
+    fn derivative_vars(v: &QuarterCarVars) -> Vec<usize> {
+        let o = v.outputs;
+        vec![
+            v.unsprung_vz,
+            v.sprung_vz,
+            o + SEAT_VZ,
+            v.unsprung_az,
+            o + SPRUNG_AZ,
+            o + SEAT_AZ,
+        ]
+    }
+
+    fn continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(self.sim.state().as_slice());
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.sim.set_state(QuarterCarState::from_column_slice(x));
+    }
+
+    /// x' = A x + B [r(t), seat_Fz] with the built-in road at `t` (or the input road_z).
+    fn derivatives(&self, vars: &QuarterCarVars, values: &[f64], t: f64, dx: &mut [f64]) {
+        let xd = self
+            .sim
+            .derivative(t, &Self::loads(vars, values), values[vars.road_z]);
+        dx.copy_from_slice(xd.as_slice());
+    }
+
+    /// Exact partials from A and B: the known's column (e_j, A e_j, no road) for state j,
+    /// (0, B e_i, road) for an input; the unknown's entry of the (linear) outputs or of x'.
+    /// `None` where the partial is 0 (ModelStructure lists the nonzero ones).
+    fn partial(&self, vars: &QuarterCarVars, unknown: Unknown, known: Known) -> Option<f64> {
+        let (a, b) = (self.sim.system().a(), self.sim.system().b());
+        let mut x = QuarterCarState::zeros();
+        let (xd, road) = match known {
+            Known::State(j) => {
+                x[j] = 1.0;
+                (a.column(j).into_owned(), 0.0)
+            }
+            Known::Input(vr) if vr == vars.seat_fz => (b.column(1).into_owned(), 0.0),
+            Known::Input(vr) if vr == vars.road_z && self.sim.road().is_external() => {
+                (b.column(0).into_owned(), 1.0)
+            }
+            Known::Input(_) => return None,
+        };
+        let value = match unknown {
+            Unknown::Derivative(i) => xd[i],
+            Unknown::Output(vr) => {
+                let o = vr
+                    .checked_sub(vars.outputs)
+                    .filter(|&o| o < OUTPUTS.len())?;
+                Self::output_block(&x, &xd, road)[o]
+            }
+        };
+        (value != 0.0).then_some(value)
+    }
 
     fn declare(t: &mut TableBuilder) -> QuarterCarVars {
         let vehicle_params = t.add_all(QUARTER_CAR_PARAMETERS.iter().map(parameter));
@@ -249,7 +350,28 @@ impl Model for QuarterCarSeat {
             )
             .with_display_unit("mm"),
         );
+        let unsprung_vz = t.add(Var::local(
+            "unsprung_vz",
+            Some("m/s"),
+            "Unsprung mass vertical velocity (a continuous state in Model Exchange)",
+        ));
+        let sprung_vz = t.add(Var::local(
+            "sprung_vz",
+            Some("m/s"),
+            "Sprung mass vertical velocity (a continuous state in Model Exchange)",
+        ));
+        let unsprung_az = t.add(
+            Var::local(
+                "unsprung_az",
+                Some("m/s2"),
+                "Absolute unsprung mass vertical acceleration (the derivative of unsprung_vz)",
+            )
+            .with_dependencies(&[road_z]),
+        );
         QuarterCarVars {
+            unsprung_vz,
+            sprung_vz,
+            unsprung_az,
             vehicle_params,
             road_params,
             seat_fx,
