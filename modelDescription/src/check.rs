@@ -379,7 +379,7 @@ fn check_dependencies(desc: &Description, v: &Variable, p: &mut impl FnMut(Strin
             Causality::Output | Causality::CalculatedParameter
         )
     {
-        p("only outputs, state derivatives and calculated parameters declare dependencies".into());
+        p("only outputs and calculated parameters declare dependencies (and ME state derivatives)".into());
         return;
     }
     let mut seen = HashSet::new();

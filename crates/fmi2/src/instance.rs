@@ -793,9 +793,9 @@ impl<M: Model> Instance<M> {
                 self.time
             ));
         }
-        // One clock: the FMU's own time (start + the steps taken; the master's point agrees
-        // with it to the tolerance above) is the time the model steps from.
-        let start = self.time;
+        // One clock: the model steps from the communication point (the FMU's time, to the
+        // tolerance above) and the FMU's time becomes its end (FMI 2.0).
+        let start = current_time;
         let end = start + step;
         if !end.is_finite() {
             return self.log.error(&format!(

@@ -592,8 +592,19 @@ impl Road {
     }
 
     /// The generated road height (m) under a wheel that reaches the start of the road at time
-    /// 0, at time `t` (s): 0 for `t < 0` and in external mode. No allocation.
+    /// 0, at time `t` (s): 0 for `t < 0`, in external mode and where the distance or phase
+    /// overflows. No allocation.
     pub fn height(&self, t: f64) -> f64 {
+        let h = self.height_unchecked(t);
+        // A time so large that the distance or phase overflows has no road: 0.
+        if h.is_finite() {
+            h
+        } else {
+            0.0
+        }
+    }
+
+    fn height_unchecked(&self, t: f64) -> f64 {
         if t < 0.0 {
             return 0.0;
         }
