@@ -87,7 +87,9 @@ def test_vehicle_fmu_validates_clean_and_implements_the_seat_port(key):
     md = fmpy.read_model_description(str(path))
     deps = {u.variable.name: u.dependencies for u in md.outputs}
     for n in SEAT_MOTION:
-        assert deps[n] == [], f"{n} must be declared without direct feedthrough, got {deps[n]}"
+        # No direct feedthrough from any input (an ME FMU lists its continuous states too).
+        inputs = [d.name for d in deps[n] if d.causality == "input"]
+        assert inputs == [], f"{n} must be declared without direct feedthrough, got {inputs}"
     # and it runs on its own in fmpy's simulate_fmu (its default: ISO 8608 class C, 20 m/s)
     res = fmpy.simulate_fmu(str(path), stop_time=1.0, step_size=1e-3, output=["seat_z", "seat_az"])
     assert np.all(np.isfinite(res["seat_z"])) and np.max(np.abs(res["seat_z"])) > 1e-4
