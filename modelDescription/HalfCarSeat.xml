@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCarSeat" guid="{692639ff-07e1-3105-2144-53b7ddeacbe8}" description="Pitch-plane half car (body heave and pitch, front and rear axle on suspensions and tyres, the rear wheel seeing the front road wheelbase / speed later) with the seat at a point on the body, on a built-in road (ISO 8608 class A-H, sine, half-cosine bump or external inputs): the occupant&apos;s seat loads in, the seat motion out (seatvib seat port). Linear, exact stepping." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="HalfCarSeat" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCarSeat" guid="{d4f41e2e-ec59-dc37-fa37-2ffac9f1249a}" description="Pitch-plane half car (body heave and pitch, front and rear axle on suspensions and tyres, the rear wheel seeing the front road wheelbase / speed later) with the seat at a point on the body, on a built-in road (ISO 8608 class A-H, sine, half-cosine bump or external inputs): the occupant&apos;s seat loads in, the seat motion out (seatvib seat port). Linear, exact stepping." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="HalfCarSeat" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="HalfCarSeat" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -251,27 +252,61 @@
     <ScalarVariable name="rear_wheel_delay" valueReference="52" description="Delay of the rear wheel&apos;s road behind the front wheel&apos;s: wheelbase / speed (0 in external mode with speed &lt;= 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s" displayUnit="ms"/>
     </ScalarVariable>
+    <ScalarVariable name="body_vz" valueReference="53" description="Body heave velocity at the centre of gravity (a continuous state in Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="44" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body_pitch_rate" valueReference="54" description="Body pitch rate (a continuous state in Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="45" unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="front_unsprung_vz" valueReference="55" description="Front axle vertical velocity (a continuous state in Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="46" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear_unsprung_vz" valueReference="56" description="Rear axle vertical velocity (a continuous state in Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="47" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body_az" valueReference="57" description="Absolute body heave acceleration at the centre of gravity (the derivative of body_vz)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="54" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="body_pitch_acc" valueReference="58" description="Body pitch acceleration (the derivative of body_pitch_rate)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="55" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="front_unsprung_az" valueReference="59" description="Absolute front axle vertical acceleration (the derivative of front_unsprung_vz)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="56" unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rear_unsprung_az" valueReference="60" description="Absolute rear axle vertical acceleration (the derivative of rear_unsprung_vz)" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="57" unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies="28 29 30" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="40" dependencies="28 29 30" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="41" dependencies="28 29 30" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="33" dependencies="45" dependenciesKind="dependent"/>
+      <Unknown index="34" dependencies="44 45" dependenciesKind="dependent dependent"/>
+      <Unknown index="35" dependencies="45" dependenciesKind="dependent"/>
+      <Unknown index="36" dependencies="55" dependenciesKind="dependent"/>
+      <Unknown index="37" dependencies="54 55" dependenciesKind="dependent dependent"/>
+      <Unknown index="38" dependencies="55" dependenciesKind="dependent"/>
+      <Unknown index="39" dependencies="28 29 30 44 45 46 47 54 55 56 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="40" dependencies="28 29 30 44 45 46 47 54 55 56 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="28 29 30 44 45 46 47 54 55 56 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="42" dependencies="31" dependenciesKind="dependent"/>
       <Unknown index="43" dependencies="32" dependenciesKind="dependent"/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
+      <Unknown index="44" dependencies="44" dependenciesKind="dependent"/>
+      <Unknown index="45" dependencies="45" dependenciesKind="dependent"/>
+      <Unknown index="46" dependencies="46" dependenciesKind="dependent"/>
+      <Unknown index="47" dependencies="47" dependenciesKind="dependent"/>
+      <Unknown index="48" dependencies="44 45 46" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="49" dependencies="44 45 47" dependenciesKind="dependent dependent dependent"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="54" dependencies="54" dependenciesKind="dependent"/>
+      <Unknown index="55" dependencies="55" dependenciesKind="dependent"/>
+      <Unknown index="56" dependencies="56" dependenciesKind="dependent"/>
+      <Unknown index="57" dependencies="57" dependenciesKind="dependent"/>
+      <Unknown index="58" dependencies="29 44 45 46 47 54 55 56 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="28 29 30 44 45 46 47 54 55 56 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="31 44 45 46 54 55 56" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="32 44 45 47 54 55 57" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -294,6 +329,14 @@
       <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 31" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 32" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

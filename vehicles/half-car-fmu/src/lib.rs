@@ -1,5 +1,6 @@
 //! The `HalfCarSeat` vehicle FMU: a pitch-plane half car with the seat on the body and a
-//! built-in road, as an FMI 2.0 Co-Simulation FMU meeting seatvib's seat port.
+//! built-in road, as an FMI 2.0 Co-Simulation and Model Exchange FMU meeting seatvib's seat
+//! port.
 //!
 //! This crate is only the variable table and a thin [`Model`] implementation over
 //! [`seatvib_vehicle::HalfCarSimulator`]; the FMI API is `seatvib-fmi2`'s, the math and the
@@ -13,7 +14,8 @@
 //! seat_My` (the plant's seat-load outputs), all acting at the seat point on the body.
 
 use seatvib_fmi2::{
-    DefaultExperiment, EnumType, Model, ModelInfo, TableBuilder, VarType, Variable as Var,
+    Capabilities, DefaultExperiment, EnumType, Known, Model, ModelInfo, TableBuilder, Unknown,
+    VarType, Variable as Var,
 };
 use seatvib_vehicle::doc::{parameter_table_rows, road_section_html};
 use seatvib_vehicle::{
@@ -183,7 +185,63 @@ pub struct HalfCarVars {
     road_rms: usize,
     wheelbase: usize,
     rear_wheel_delay: usize,
+    /// Model Exchange: the rates of the states (x[4..8]) and their derivatives, appended after
+    /// the CS table so that no earlier value reference moves.
+    rates: usize,
+    accelerations: usize,
 }
+
+/// Positions in the output block (see [`OUTPUTS`]) of the states x[0..4].
+const BODY_Z: usize = 11;
+
+/// The Model Exchange locals appended at the end of the table: the rates x[4..8] (continuous
+/// states) and the accelerations x'[4..8] (their derivatives): (name, unit, description).
+const RATES: [(&str, &str, &str); 4] = [
+    (
+        "body_vz",
+        "m/s",
+        "Body heave velocity at the centre of gravity (a continuous state in Model Exchange)",
+    ),
+    (
+        "body_pitch_rate",
+        "rad/s",
+        "Body pitch rate (a continuous state in Model Exchange)",
+    ),
+    (
+        "front_unsprung_vz",
+        "m/s",
+        "Front axle vertical velocity (a continuous state in Model Exchange)",
+    ),
+    (
+        "rear_unsprung_vz",
+        "m/s",
+        "Rear axle vertical velocity (a continuous state in Model Exchange)",
+    ),
+];
+
+/// See [`RATES`]: the derivatives of the rates (absolute accelerations, without g).
+const ACCELERATIONS: [(&str, &str, &str); 4] = [
+    (
+        "body_az",
+        "m/s2",
+        "Absolute body heave acceleration at the centre of gravity (the derivative of body_vz)",
+    ),
+    (
+        "body_pitch_acc",
+        "rad/s2",
+        "Body pitch acceleration (the derivative of body_pitch_rate)",
+    ),
+    (
+        "front_unsprung_az",
+        "m/s2",
+        "Absolute front axle vertical acceleration (the derivative of front_unsprung_vz)",
+    ),
+    (
+        "rear_unsprung_az",
+        "m/s2",
+        "Absolute rear axle vertical acceleration (the derivative of rear_unsprung_vz)",
+    ),
+];
 
 /// The half-car model behind the FMU.
 #[derive(Clone, Debug)]
@@ -204,14 +262,17 @@ impl HalfCarSeat {
         [values[vars.road_z], values[vars.road_z_rear_input]]
     }
 
-    fn write_outputs(&self, vars: &HalfCarVars, values: &mut [f64], t: f64) {
-        let loads = Self::loads(vars, values);
-        let external = Self::external_road(vars, values);
-        let m = self.sim.seat_motion(t, &loads, external);
-        let [front_road, rear_road] = self.sim.road_heights(t, external);
-        let x = self.sim.state();
-        let p = self.sim.params();
-        let out = [
+    /// The output block as the linear function of the state `x`, its derivative `xd` and the
+    /// [front, rear] road heights (the seat point's kinematics of
+    /// [`HalfCarParams::seat_motion`] and the deflections).
+    fn output_block(
+        p: &HalfCarParams,
+        x: &HalfCarState,
+        xd: &HalfCarState,
+        road: [f64; 2],
+    ) -> [f64; 17] {
+        let m = p.seat_motion(x, xd);
+        [
             m.x,
             m.z,
             m.pitch,
@@ -221,16 +282,29 @@ impl HalfCarSeat {
             m.ax,
             m.az,
             m.pitch_acc,
-            front_road,
-            rear_road,
+            road[0],
+            road[1],
             x[0],
             x[1],
             x[2],
             x[3],
             x[0] - p.front_axle_to_cg * x[1] - x[2],
             x[0] + p.rear_axle_to_cg * x[1] - x[3],
-        ];
+        ]
+    }
+
+    fn write_outputs(&self, vars: &HalfCarVars, values: &mut [f64], t: f64) {
+        let loads = Self::loads(vars, values);
+        let external = Self::external_road(vars, values);
+        let road = self.sim.road_heights(t, external);
+        let x = self.sim.state();
+        let xd = self.sim.derivative(t, &loads, external);
+        let out = Self::output_block(self.sim.params(), x, &xd, road);
         values[vars.outputs..vars.outputs + OUTPUTS.len()].copy_from_slice(&out);
+        for i in 0..RATES.len() {
+            values[vars.rates + i] = x[4 + i];
+            values[vars.accelerations + i] = xd[4 + i];
+        }
     }
 }
 
@@ -256,6 +330,89 @@ impl Model for HalfCarSeat {
         },
         enum_types: &[&ROAD_MODE, &ROAD_CLASS],
     };
+
+    const CAPABILITIES: Capabilities = Capabilities {
+        model_exchange: true,
+        directional_derivatives: true,
+        ..Capabilities::CO_SIMULATION
+    };
+
+    /// x = [z, theta, z_uf, z_ur, z', theta', z_uf', z_ur']: body_z, body_pitch,
+    /// front_unsprung_z, rear_unsprung_z (outputs), body_vz, body_pitch_rate,
+    /// front_unsprung_vz, rear_unsprung_vz (locals).
+    fn state_vars(v: &HalfCarVars) -> Vec<usize> {
+        (0..4)
+            .map(|i| v.outputs + BODY_Z + i)
+            .chain((0..4).map(|i| v.rates + i))
+            .collect()
+    }
+
+    /// x' = [z', theta', z_uf', z_ur', z'', theta'', z_uf'', z_ur'']: the rates, then
+    /// body_az, body_pitch_acc, front_unsprung_az, rear_unsprung_az.
+    fn derivative_vars(v: &HalfCarVars) -> Vec<usize> {
+        (0..4)
+            .map(|i| v.rates + i)
+            .chain((0..4).map(|i| v.accelerations + i))
+            .collect()
+    }
+
+    fn continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(self.sim.state().as_slice());
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.sim.set_state(HalfCarState::from_column_slice(x));
+    }
+
+    /// x' = A x + B [r_f(t), r_r(t), Fx, Fz, My]: the built-in road at `t` (front) and
+    /// `t - rear_wheel_delay` (rear), or the inputs road_z, road_z_rear_input.
+    fn derivatives(&self, vars: &HalfCarVars, values: &[f64], t: f64, dx: &mut [f64]) {
+        let xd = self.sim.derivative(
+            t,
+            &Self::loads(vars, values),
+            Self::external_road(vars, values),
+        );
+        dx.copy_from_slice(xd.as_slice());
+    }
+
+    /// Exact partials from A and B: the known's column (e_j, A e_j, no road) for state j,
+    /// (0, B e_i, the road's unit vector for an external road input) for input i; the
+    /// unknown's entry of the (linear) output block or of x'. `None` where the partial is 0
+    /// (ModelStructure lists the nonzero ones).
+    fn partial(&self, vars: &HalfCarVars, unknown: Unknown, known: Known) -> Option<f64> {
+        let (a, b) = (self.sim.system().a(), self.sim.system().b());
+        let external = self.sim.road().is_external();
+        let mut x = HalfCarState::zeros();
+        let mut road = [0.0; 2];
+        let xd = match known {
+            Known::State(j) => {
+                x[j] = 1.0;
+                a.column(j).into_owned()
+            }
+            Known::Input(vr) if vr == vars.seat_fx => b.column(2).into_owned(),
+            Known::Input(vr) if vr == vars.seat_fz => b.column(3).into_owned(),
+            Known::Input(vr) if vr == vars.seat_my => b.column(4).into_owned(),
+            Known::Input(vr) if vr == vars.road_z && external => {
+                road[0] = 1.0;
+                b.column(0).into_owned()
+            }
+            Known::Input(vr) if vr == vars.road_z_rear_input && external => {
+                road[1] = 1.0;
+                b.column(1).into_owned()
+            }
+            Known::Input(_) => return None,
+        };
+        let value = match unknown {
+            Unknown::Derivative(i) => xd[i],
+            Unknown::Output(vr) => {
+                let o = vr
+                    .checked_sub(vars.outputs)
+                    .filter(|&o| o < OUTPUTS.len())?;
+                Self::output_block(self.sim.params(), &x, &xd, road)[o]
+            }
+        };
+        (value != 0.0).then_some(value)
+    }
 
     fn declare(t: &mut TableBuilder) -> HalfCarVars {
         let vehicle_params = t.add_all(HALF_CAR_PARAMETERS.iter().map(parameter));
@@ -348,7 +505,27 @@ impl Model for HalfCarSeat {
             )
             .with_display_unit("ms"),
         );
+        let rates = t.add_all(
+            RATES
+                .iter()
+                .map(|&(name, unit, description)| Var::local(name, Some(unit), description)),
+        );
+        // Input dependencies of the accelerations (B's nonzero rows): the loads act on the
+        // body, each road on its axle.
+        let accelerations = t.add_all(ACCELERATIONS.iter().enumerate().map(
+            |(i, &(name, unit, description))| {
+                let var = Var::local(name, Some(unit), description);
+                match i {
+                    0 => var.with_dependencies(&[seat_fz]),
+                    1 => var.with_dependencies(&loads),
+                    2 => var.with_dependencies(&[road_z]),
+                    _ => var.with_dependencies(&[road_z_rear_input]),
+                }
+            },
+        ));
         HalfCarVars {
+            rates,
+            accelerations,
             vehicle_params,
             road_params,
             seat_fx,
