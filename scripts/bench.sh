@@ -5,7 +5,8 @@
 #
 # Steps: package the FMUs (scripts/build_fmus.sh: the shipped glibc 2.17 build in build/fmus, and
 # --native: the host-glibc build in build/fmus-native); the native master over the packaged
-# .fmu files (crates/bench, bin native-master: each FMU, the loops, 1-1000 instances, variable
+# .fmu files (crates/bench, bin native-master: each FMU, the plant as ME (fmi2SetContinuousStates
+# + fmi2GetDerivatives), the loops, 1-1000 instances, variable
 # step, the RK4 peer, and the doStep time of each shipped FMU beside its native build); the Criterion benches (model step, initialisation); the fmpy loop with the
 # Rust plant and with the PythonFMU peer built into build/bench/ (scripts/bench/fmpy_loop.py);
 # then scripts/bench/table.py prints the table with the machine (nproc, CPU, rustc).

@@ -23,6 +23,7 @@ pub type Status = c_int;
 pub const OK: Status = 0;
 /// `fmi2CoSimulation`.
 const CO_SIMULATION: c_int = 1;
+const MODEL_EXCHANGE: c_int = 0;
 
 /// `fmi2CallbackLogger`: variadic in C; seatvib FMUs always call it with the format `"%s"`.
 pub type Logger =
@@ -68,6 +69,45 @@ pub type SetIntFn = unsafe extern "C" fn(Component, *const c_uint, usize, *const
 /// `fmi2DoStep`.
 pub type DoStepFn = unsafe extern "C" fn(Component, f64, f64, c_int) -> Status;
 
+/// `fmi2SetContinuousStates`.
+pub type SetStatesFn = unsafe extern "C" fn(Component, *const f64, usize) -> Status;
+/// `fmi2GetDerivatives`.
+pub type GetStateArrayFn = unsafe extern "C" fn(Component, *mut f64, usize) -> Status;
+/// `fmi2NewDiscreteStates` (the event info as 6 ints, FMI 2.0's `fmi2EventInfo`).
+pub type NewDiscreteStatesFn = unsafe extern "C" fn(Component, *mut EventInfo) -> Status;
+
+/// FMI 2.0 `fmi2EventInfo`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct EventInfo {
+    /// `newDiscreteStatesNeeded`.
+    pub new_discrete_states_needed: c_int,
+    /// `terminateSimulation`.
+    pub terminate_simulation: c_int,
+    /// `nominalsOfContinuousStatesChanged`.
+    pub nominals_changed: c_int,
+    /// `valuesOfContinuousStatesChanged`.
+    pub values_changed: c_int,
+    /// `nextEventTimeDefined`.
+    pub next_event_time_defined: c_int,
+    /// `nextEventTime`.
+    pub next_event_time: f64,
+}
+
+/// The Model Exchange functions of a continuous-time loop (present when the binary exports
+/// them).
+#[derive(Clone, Copy)]
+pub struct MeApi {
+    /// `fmi2NewDiscreteStates`.
+    pub new_discrete_states: NewDiscreteStatesFn,
+    /// `fmi2EnterContinuousTimeMode`.
+    pub enter_continuous_time_mode: ComponentFn,
+    /// `fmi2SetContinuousStates`.
+    pub set_continuous_states: SetStatesFn,
+    /// `fmi2GetDerivatives`.
+    pub get_derivatives: GetStateArrayFn,
+}
+
 /// The FMI functions the master calls, resolved once per loaded binary.
 #[derive(Clone, Copy)]
 pub struct Api {
@@ -93,6 +133,8 @@ pub struct Api {
     pub set_boolean: SetIntFn,
     /// `fmi2DoStep`.
     pub do_step: DoStepFn,
+    /// The Model Exchange functions, if the binary exports them.
+    pub me: Option<MeApi>,
 }
 
 /// A failure of the master: a missing file, a bad archive, a refused call.
@@ -359,13 +401,43 @@ impl Fmu {
     /// Instantiates (Co-Simulation, logging off, logger given), sets up the experiment from
     /// t = 0 without stop time, sets `params` (Reals) in initialization mode and leaves it.
     pub fn start(&self, name: &str, params: &[(&str, f64)]) -> Result<Instance<'_>, FmuError> {
+        self.start_as(name, params, CO_SIMULATION)
+    }
+
+    /// As [`Fmu::start`], instantiated as Model Exchange and put into continuous-time mode
+    /// (fmi2NewDiscreteStates, fmi2EnterContinuousTimeMode) at t = 0.
+    pub fn start_me(&self, name: &str) -> Result<Instance<'_>, FmuError> {
+        let me = self.api.me.ok_or_else(|| {
+            err(format!(
+                "{}: the binary exports no Model Exchange functions",
+                self.model_identifier
+            ))
+        })?;
+        let inst = self.start_as(name, &[], MODEL_EXCHANGE)?;
+        let mut info = EventInfo::default();
+        // SAFETY: live component, a valid event-info struct.
+        inst.check("fmi2NewDiscreteStates", unsafe {
+            (me.new_discrete_states)(inst.c, &mut info)
+        })?;
+        inst.check("fmi2EnterContinuousTimeMode", unsafe {
+            (me.enter_continuous_time_mode)(inst.c)
+        })?;
+        Ok(inst)
+    }
+
+    fn start_as(
+        &self,
+        name: &str,
+        params: &[(&str, f64)],
+        kind: c_int,
+    ) -> Result<Instance<'_>, FmuError> {
         let name_c = CString::new(name).map_err(|_| err("instance name contains a NUL"))?;
         // SAFETY: every string is NUL-terminated and outlives the call; the callbacks are
         // boxed in `self` and outlive every instance (which borrows `self`).
         let c = unsafe {
             (self.api.instantiate)(
                 name_c.as_ptr(),
-                CO_SIMULATION,
+                kind,
                 self.guid_c.as_ptr(),
                 self.resource_uri.as_ptr(),
                 &*self.callbacks,
@@ -426,6 +498,15 @@ unsafe fn resolve(library: &Library) -> Result<Api, FmuError> {
             set_integer: get(library, "fmi2SetInteger")?,
             set_boolean: get(library, "fmi2SetBoolean")?,
             do_step: get(library, "fmi2DoStep")?,
+            me: (|| {
+                Ok::<_, FmuError>(MeApi {
+                    new_discrete_states: get(library, "fmi2NewDiscreteStates")?,
+                    enter_continuous_time_mode: get(library, "fmi2EnterContinuousTimeMode")?,
+                    set_continuous_states: get(library, "fmi2SetContinuousStates")?,
+                    get_derivatives: get(library, "fmi2GetDerivatives")?,
+                })
+            })()
+            .ok(),
         })
     }
 }
@@ -513,6 +594,34 @@ impl Instance<'_> {
         self.check("fmi2DoStep", s)?;
         self.time += h;
         Ok(())
+    }
+}
+
+impl Instance<'_> {
+    /// `fmi2SetContinuousStates` (an instance of [`Fmu::start_me`]).
+    #[inline]
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), FmuError> {
+        let me = self
+            .fmu
+            .api
+            .me
+            .ok_or_else(|| err("no Model Exchange functions"))?;
+        // SAFETY: live component; an array of x.len() elements.
+        let s = unsafe { (me.set_continuous_states)(self.c, x.as_ptr(), x.len()) };
+        self.check("fmi2SetContinuousStates", s)
+    }
+
+    /// `fmi2GetDerivatives` into `dx` (an instance of [`Fmu::start_me`]).
+    #[inline]
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), FmuError> {
+        let me = self
+            .fmu
+            .api
+            .me
+            .ok_or_else(|| err("no Model Exchange functions"))?;
+        // SAFETY: live component; an array of dx.len() elements.
+        let s = unsafe { (me.get_derivatives)(self.c, dx.as_mut_ptr(), dx.len()) };
+        self.check("fmi2GetDerivatives", s)
     }
 }
 

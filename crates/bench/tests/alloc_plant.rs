@@ -97,3 +97,11 @@ fn the_counting_allocator_counts() {
     assert!(allocations() > before);
     drop(boxed);
 }
+
+/// Model Exchange: fmi2SetTime + fmi2SetContinuousStates + fmi2SetReal + fmi2GetDerivatives +
+/// fmi2GetReal of every Real output in continuous-time mode allocate nothing.
+#[test]
+fn plant_continuous_time_mode_allocates_nothing() {
+    let (api, me) = exports_of!(plant_fmu::fmi2_exports);
+    common::assert_continuous_time_allocates_nothing(api, me, &plant_fmu::description());
+}

@@ -27,3 +27,11 @@ fn quarter_car_step_allocates_nothing() {
         &quarter_car_fmu::description(),
     );
 }
+
+/// Model Exchange: fmi2SetTime + fmi2SetContinuousStates + fmi2SetReal + fmi2GetDerivatives +
+/// fmi2GetReal of every Real output in continuous-time mode allocate nothing.
+#[test]
+fn quarter_car_continuous_time_mode_allocates_nothing() {
+    let (api, me) = exports_of!(quarter_car_fmu::fmi2_exports);
+    common::assert_continuous_time_allocates_nothing(api, me, &quarter_car_fmu::description());
+}

@@ -7,7 +7,8 @@
 //! timed runs (default 7) after one warm-up run.
 //!
 //! Sections: each FMU alone (doStep; setReal+doStep+getReal of all its Real inputs and
-//! outputs), the plant + controller loop, the vehicle + plant + controller loop (for each
+//! outputs; for the plant also a Model Exchange stage, fmi2SetContinuousStates +
+//! fmi2GetDerivatives), the plant + controller loop, the vehicle + plant + controller loop (for each
 //! vehicle archive present), 1/10/100/1000 plant instances stepped together and the memory per
 //! instance, variable step sizes (first step at a new h, later steps, 20 step sizes cycled),
 //! the RK4 peer against the exact zero-order hold, and (`portable`, when `--native-dir` holds
@@ -81,6 +82,36 @@ fn single_fmu(cfg: &Config, fmu: &Fmu, target: Target) -> Result<(), FmuError> {
     if !single.out_values.iter().all(|v| v.is_finite()) {
         return Err(FmuError(format!("{id}: non-finite outputs")));
     }
+    Ok(())
+}
+
+/// The plant's continuous states (5 degrees of freedom, their positions and rates; the FMU
+/// refuses another count).
+const PLANT_STATES: usize = 10;
+
+/// Model Exchange: one integrator stage of the plant, fmi2SetContinuousStates +
+/// fmi2GetDerivatives, in continuous-time mode (target <= 100 ns).
+fn model_exchange_stage(cfg: &Config, plant: &Fmu) -> Result<(), FmuError> {
+    let id = &plant.model_identifier;
+    let mut inst = plant.start_me(&format!("{id}-me"))?;
+    let mut x = [0.0; PLANT_STATES];
+    let mut dx = [0.0; PLANT_STATES];
+    let s = time_runs(cfg.runs, cfg.steps(200_000), |k| {
+        x[k % PLANT_STATES] = 1e-3 * (k % 97) as f64;
+        inst.set_continuous_states(black_box(&x))?;
+        inst.get_derivatives(&mut dx)?;
+        black_box(&dx);
+        Ok(())
+    })?;
+    if !dx.iter().all(|v| v.is_finite()) {
+        return Err(FmuError(format!("{id}: non-finite derivatives")));
+    }
+    emit(Row::new(
+        format!("{id}: ME fmi2SetContinuousStates+fmi2GetDerivatives"),
+        s,
+        "ns",
+        Target::AtMost(100.0),
+    ));
     Ok(())
 }
 
@@ -417,6 +448,7 @@ fn run(cfg: &Config) -> Result<(), FmuError> {
     eprintln!("native master: {} runs per number", cfg.runs);
     if cfg.runs_section("single") {
         single_fmu(cfg, &plant, Target::AtMost(100.0))?;
+        model_exchange_stage(cfg, &plant)?;
         single_fmu(cfg, &ctrl, Target::AtMost(100.0))?;
     }
     if cfg.runs_section("loop") {

@@ -8,8 +8,8 @@ use std::ffi::CString;
 use std::ptr;
 
 use seatvib_fmi2::ffi::{
-    fmi2CallbackFunctions, fmi2Component, fmi2Status, fmi2ValueReference, FMI2_CO_SIMULATION,
-    FMI2_OK,
+    fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2Status, fmi2Type, fmi2ValueReference,
+    FMI2_CO_SIMULATION, FMI2_MODEL_EXCHANGE, FMI2_OK,
 };
 
 pub use seatvib_alloc_count::{allocations, CountingAllocator};
@@ -53,6 +53,20 @@ pub struct Exports {
     pub free_instance: unsafe extern "C" fn(fmi2Component),
 }
 
+/// The Model Exchange functions of one FMU crate that a continuous-time loop calls.
+pub struct MeExports {
+    /// `fmi2NewDiscreteStates`.
+    pub new_discrete_states: unsafe extern "C" fn(fmi2Component, *mut fmi2EventInfo) -> fmi2Status,
+    /// `fmi2EnterContinuousTimeMode`.
+    pub enter_continuous_time_mode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
+    /// `fmi2SetTime`.
+    pub set_time: unsafe extern "C" fn(fmi2Component, f64) -> fmi2Status,
+    /// `fmi2SetContinuousStates`.
+    pub set_continuous_states: unsafe extern "C" fn(fmi2Component, *const f64, usize) -> fmi2Status,
+    /// `fmi2GetDerivatives`.
+    pub get_derivatives: unsafe extern "C" fn(fmi2Component, *mut f64, usize) -> fmi2Status,
+}
+
 /// One initialised instance driven through the exported functions.
 pub struct Driver {
     api: Exports,
@@ -65,6 +79,12 @@ impl Driver {
     /// Instantiates (NULL logger: the FMU then logs nothing), sets up from t = 0 and
     /// initialises with the default parameters.
     pub fn start(api: Exports, guid: &str) -> Driver {
+        Self::start_as(api, guid, FMI2_CO_SIMULATION)
+    }
+
+    /// As [`Driver::start`], instantiated as `kind` (`FMI2_CO_SIMULATION` or
+    /// `FMI2_MODEL_EXCHANGE`); an ME instance is left in event mode after initialization.
+    pub fn start_as(api: Exports, guid: &str, kind: fmi2Type) -> Driver {
         let name = CString::new("alloc-test").unwrap();
         let guid = CString::new(guid).unwrap();
         let callbacks = fmi2CallbackFunctions {
@@ -79,7 +99,7 @@ impl Driver {
         let c = unsafe {
             (api.instantiate)(
                 name.as_ptr(),
-                FMI2_CO_SIMULATION,
+                kind,
                 guid.as_ptr(),
                 ptr::null(),
                 &callbacks,
@@ -118,6 +138,127 @@ impl Driver {
         assert_eq!(s, FMI2_OK, "fmi2DoStep at t = {}", self.time);
         self.time += h;
     }
+}
+
+/// One ME instance in continuous-time mode, driven through the exported functions.
+pub struct MeDriver {
+    /// The common functions (instantiated as ME).
+    pub fmu: Driver,
+    me: MeExports,
+}
+
+impl MeDriver {
+    /// Instantiates as Model Exchange, initialises with the default parameters, and enters
+    /// continuous-time mode (fmi2NewDiscreteStates, fmi2EnterContinuousTimeMode).
+    pub fn start(api: Exports, me: MeExports, guid: &str) -> MeDriver {
+        let fmu = Driver::start_as(api, guid, FMI2_MODEL_EXCHANGE);
+        let mut info = fmi2EventInfo::default();
+        // SAFETY: live component, a valid event-info struct.
+        unsafe {
+            assert_eq!((me.new_discrete_states)(fmu.c, &mut info), FMI2_OK);
+            assert_eq!((me.enter_continuous_time_mode)(fmu.c), FMI2_OK);
+        }
+        MeDriver { fmu, me }
+    }
+
+    /// `fmi2SetTime`; asserts OK.
+    pub fn set_time(&mut self, t: f64) {
+        // SAFETY: live component.
+        assert_eq!(unsafe { (self.me.set_time)(self.fmu.c, t) }, FMI2_OK);
+    }
+
+    /// `fmi2SetContinuousStates`; asserts OK.
+    pub fn set_states(&mut self, x: &[f64]) {
+        // SAFETY: live component, an array of x.len() elements.
+        let s = unsafe { (self.me.set_continuous_states)(self.fmu.c, x.as_ptr(), x.len()) };
+        assert_eq!(s, FMI2_OK, "fmi2SetContinuousStates");
+    }
+
+    /// `fmi2GetDerivatives`; asserts OK.
+    pub fn derivatives(&mut self, dx: &mut [f64]) {
+        // SAFETY: live component, an array of dx.len() elements.
+        let s = unsafe { (self.me.get_derivatives)(self.fmu.c, dx.as_mut_ptr(), dx.len()) };
+        assert_eq!(s, FMI2_OK, "fmi2GetDerivatives");
+    }
+}
+
+/// The [`Exports`] and [`MeExports`] of an FMU crate's `fmi2_exports` module.
+#[macro_export]
+macro_rules! exports_of {
+    ($fmu:path) => {{
+        use $fmu as fmu;
+        (
+            $crate::common::Exports {
+                instantiate: fmu::fmi2Instantiate,
+                setup_experiment: fmu::fmi2SetupExperiment,
+                enter_initialization_mode: fmu::fmi2EnterInitializationMode,
+                exit_initialization_mode: fmu::fmi2ExitInitializationMode,
+                set_real: fmu::fmi2SetReal,
+                get_real: fmu::fmi2GetReal,
+                do_step: fmu::fmi2DoStep,
+                free_instance: fmu::fmi2FreeInstance,
+            },
+            $crate::common::MeExports {
+                new_discrete_states: fmu::fmi2NewDiscreteStates,
+                enter_continuous_time_mode: fmu::fmi2EnterContinuousTimeMode,
+                set_time: fmu::fmi2SetTime,
+                set_continuous_states: fmu::fmi2SetContinuousStates,
+                get_derivatives: fmu::fmi2GetDerivatives,
+            },
+        )
+    }};
+}
+
+/// In continuous-time mode, after one warm-up round, 1000 rounds of what an ME integrator
+/// calls per stage (fmi2SetTime, fmi2SetContinuousStates, fmi2SetReal of every Real input,
+/// fmi2GetDerivatives, fmi2GetReal of every Real output) allocate nothing; and the derivatives
+/// move with the states (the calls did something).
+pub fn assert_continuous_time_allocates_nothing(
+    api: Exports,
+    me: MeExports,
+    description: &seatvib_fmi2::Description,
+) {
+    let inputs = vrs_with(&description.variables, seatvib_fmi2::Causality::Input);
+    let outputs = vrs_with(&description.variables, seatvib_fmi2::Causality::Output);
+    let id = description.info.model_identifier;
+    let nx = description.states.len();
+    assert!(nx > 0, "{id}: no continuous states");
+    let mut fmu = MeDriver::start(api, me, &description.guid);
+    let mut x = vec![0.0; nx];
+    let mut dx = vec![0.0; nx];
+    let mut u = vec![0.0; inputs.len()];
+    let mut out = vec![0.0; outputs.len()];
+    let mut round = |fmu: &mut MeDriver, k: usize, x: &mut [f64], dx: &mut [f64]| {
+        for (i, v) in x.iter_mut().enumerate() {
+            *v = 1e-3 * ((k + 5 * i) as f64 * 0.07).sin();
+        }
+        for (i, v) in u.iter_mut().enumerate() {
+            *v = 1e-3 * ((k + 3 * i) as f64 * 0.05).cos();
+        }
+        fmu.set_time(k as f64 * 1e-3);
+        fmu.set_states(x);
+        fmu.fmu.set(&inputs, &u);
+        fmu.derivatives(dx);
+        fmu.fmu.get(&outputs, &mut out);
+    };
+    round(&mut fmu, 0, &mut x, &mut dx);
+    let first = dx.clone();
+    let before = allocations();
+    for k in 1..=1000 {
+        round(&mut fmu, k, &mut x, &mut dx);
+    }
+    let calls = 1000 * 5;
+    assert_eq!(
+        allocations() - before,
+        0,
+        "{id}: the continuous-time path allocated ({calls} calls)"
+    );
+    assert!(dx.iter().all(|v| v.is_finite()), "{id}: {dx:?}");
+    assert!(
+        dx != first,
+        "{id}: the derivatives did not change with the states"
+    );
+    assert!(out.iter().all(|v| v.is_finite()), "{id}: {out:?}");
 }
 
 impl Drop for Driver {
