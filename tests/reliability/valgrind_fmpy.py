@@ -5,7 +5,12 @@ build/fmus/SeatedBody5DOF.fmu and build/fmus/PolePlacementController.fmu, wires 
 project's Gauss-Seidel master does (plant states -> controller, controller forces -> plant),
 steps STEPS times with a seat motion, exercises FMU state get/set/serialize/deserialize/free,
 makes refused calls (so the error path and its logging run), then terminates, frees the
-instances and unloads the libraries.
+instances and unloads the libraries. Then a Model Exchange loop through fmpy's FMU2Model for
+every FMU of FMU_DIR that declares <ModelExchange>: initialization, event mode,
+fmi2NewDiscreteStates, continuous-time mode, STEPS explicit Euler steps of fmi2SetTime +
+fmi2GetDerivatives + fmi2SetContinuousStates + fmi2CompletedIntegratorStep (with
+fmi2GetContinuousStates, fmi2GetNominalsOfContinuousStates, fmi2GetEventIndicators and a
+refused wrong-length fmi2GetDerivatives), an event-mode round trip, terminate and free.
 
 Usage: python valgrind_fmpy.py [FMU_DIR] [STEPS]
 """
@@ -20,7 +25,9 @@ from pathlib import Path
 
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
+from ctypes import c_double
+
+from fmpy.fmi2 import FMU2Model, FMU2Slave
 
 REPO = Path(__file__).resolve().parents[2]
 FMU_DIR = Path(sys.argv[1]) if len(sys.argv) > 1 else REPO / "build" / "fmus"
@@ -42,6 +49,57 @@ def load(fmu_id: str, workdir: Path, name: str):
     vrs = {v.name: v.valueReference for v in md.modelVariables}
     causality = {v.name: v.causality for v in md.modelVariables}
     return slave, vrs, causality
+
+
+def model_exchange_loop(workdir: Path) -> tuple[int, int]:
+    """The ME loop over every FMU of FMU_DIR that declares ME: (FMUs run, refused calls)."""
+    run, refused, h = 0, 0, 1e-4
+    for path in sorted(FMU_DIR.glob("*.fmu")):
+        md = read_model_description(str(path))
+        if md.modelExchange is None:
+            continue
+        unzipdir = extract(str(path), unzipdir=str(workdir / ("me-" + path.stem)))
+        fmu = FMU2Model(guid=md.guid, unzipDirectory=unzipdir,
+                        modelIdentifier=md.modelExchange.modelIdentifier, instanceName="me")
+        fmu.instantiate(loggingOn=True)
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        fmu.newDiscreteStates()
+        fmu.enterContinuousTimeMode()
+        nx = len(md.derivatives)
+        n = max(nx, 1)
+        x, dx, nominal = (c_double * n)(), (c_double * n)(), (c_double * n)()
+        inputs = [v.valueReference for v in md.modelVariables
+                  if v.causality == "input" and v.type == "Real"]
+        outputs = [v.valueReference for v in md.modelVariables
+                   if v.causality == "output" and v.type == "Real"]
+        fmu.getContinuousStates(x, nx)
+        fmu.getNominalsOfContinuousStates(nominal, nx)
+        fmu.getEventIndicators((c_double * 1)(), 0)
+        for k in range(STEPS):
+            t = k * h
+            fmu.setTime(t)
+            if inputs:
+                fmu.setReal(inputs, [1e-3 * math.sin(20.0 * t + i) for i in range(len(inputs))])
+            fmu.getDerivatives(dx, nx)
+            for i in range(nx):
+                x[i] += h * dx[i]
+            fmu.setContinuousStates(x, nx)
+            fmu.getReal(outputs)
+            fmu.completedIntegratorStep()
+            if k == STEPS // 2:
+                fmu.enterEventMode()
+                fmu.newDiscreteStates()
+                fmu.enterContinuousTimeMode()
+                try:
+                    fmu.getDerivatives(dx, nx + 1)
+                except FMICallException:
+                    refused += 1
+        fmu.terminate()
+        fmu.freeInstance()
+        run += 1
+    return run, refused
 
 
 def main() -> int:
@@ -100,7 +158,10 @@ def main() -> int:
             fmu.terminate()
             fmu.freeInstance()
         print(f"valgrind_fmpy: {STEPS} closed-loop steps, {refused} refused calls, done")
-        return 0 if refused > 0 else 1
+        me_run, me_refused = model_exchange_loop(workdir)
+        print(f"valgrind_fmpy: Model Exchange loop ({STEPS} Euler steps over fmi2GetDerivatives) "
+              f"on {me_run} FMUs, {me_refused} refused calls, done")
+        return 0 if refused > 0 and me_run == 4 and me_refused == me_run else 1
     finally:
         shutil.rmtree(workdir, ignore_errors=True)
 
