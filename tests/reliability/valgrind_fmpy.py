@@ -7,7 +7,8 @@ steps STEPS times with a seat motion, exercises FMU state get/set/serialize/dese
 makes refused calls (so the error path and its logging run), then terminates, frees the
 instances and unloads the libraries. Then a Model Exchange loop through fmpy's FMU2Model for
 every FMU of FMU_DIR that declares <ModelExchange>: initialization, event mode,
-fmi2NewDiscreteStates, continuous-time mode, STEPS explicit Euler steps of fmi2SetTime +
+fmi2NewDiscreteStates, continuous-time mode, ME_STEPS (STEPS / 3, so the run under valgrind stays
+within its time limit) explicit Euler steps of fmi2SetTime +
 fmi2GetDerivatives + fmi2SetContinuousStates + fmi2CompletedIntegratorStep (with
 fmi2GetContinuousStates, fmi2GetNominalsOfContinuousStates, fmi2GetEventIndicators and a
 refused wrong-length fmi2GetDerivatives), an event-mode round trip, terminate and free.
@@ -32,6 +33,7 @@ from fmpy.fmi2 import FMU2Model, FMU2Slave
 REPO = Path(__file__).resolve().parents[2]
 FMU_DIR = Path(sys.argv[1]) if len(sys.argv) > 1 else REPO / "build" / "fmus"
 STEPS = int(sys.argv[2]) if len(sys.argv) > 2 else 300
+ME_STEPS = max(STEPS // 3, 10)
 PLANT = "SeatedBody5DOF"
 CONTROLLER = "PolePlacementController"
 
@@ -77,7 +79,7 @@ def model_exchange_loop(workdir: Path) -> tuple[int, int]:
         fmu.getContinuousStates(x, nx)
         fmu.getNominalsOfContinuousStates(nominal, nx)
         fmu.getEventIndicators((c_double * 1)(), 0)
-        for k in range(STEPS):
+        for k in range(ME_STEPS):
             t = k * h
             fmu.setTime(t)
             if inputs:
@@ -88,7 +90,7 @@ def model_exchange_loop(workdir: Path) -> tuple[int, int]:
             fmu.setContinuousStates(x, nx)
             fmu.getReal(outputs)
             fmu.completedIntegratorStep()
-            if k == STEPS // 2:
+            if k == ME_STEPS // 2:
                 fmu.enterEventMode()
                 fmu.newDiscreteStates()
                 fmu.enterContinuousTimeMode()
@@ -159,7 +161,7 @@ def main() -> int:
             fmu.freeInstance()
         print(f"valgrind_fmpy: {STEPS} closed-loop steps, {refused} refused calls, done")
         me_run, me_refused = model_exchange_loop(workdir)
-        print(f"valgrind_fmpy: Model Exchange loop ({STEPS} Euler steps over fmi2GetDerivatives) "
+        print(f"valgrind_fmpy: Model Exchange loop ({ME_STEPS} Euler steps over fmi2GetDerivatives) "
               f"on {me_run} FMUs, {me_refused} refused calls, done")
         return 0 if refused > 0 and me_run == 4 and me_refused == me_run else 1
     finally:
