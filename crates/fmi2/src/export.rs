@@ -1225,58 +1225,20 @@ macro_rules! fmi2_model_exchange_symbols {
 /// [`crate::Description`].
 ///
 /// `seatvib_fmi2::export_fmu!(MyModel);` exports the 34 common and Co-Simulation functions and
-/// the 18 Model Exchange ones (one binary serves both interfaces; a model without
+/// the 10 Model Exchange ones (one binary serves both interfaces; a model without
 /// [`crate::Capabilities::model_exchange`] refuses an ME `fmi2Instantiate`).
-/// `seatvib_fmi2::export_fmu!(MyModel, CoSimulation);` exports only the 34 common and
-/// Co-Simulation functions, for a model that does not declare Model Exchange (a compile-time
-/// check ties this form to the model's `Capabilities`), so the exported symbols are exactly
-/// those of the declared interfaces. Caveat: a binary that links several FMU rlibs (the
-/// packager) links only if they all export the same symbol set, since rustc references every
-/// `#[no_mangle]` symbol of its dependencies and the linker then pulls one crate's object for
-/// the symbols another lacks. Use once per FMU crate.
+/// Every FMU of this workspace declares both interfaces, so the exported symbols are exactly
+/// those of the declared interfaces (the ELF check of the shipped binaries requires it). A
+/// binary that links several FMU rlibs (the packager) links only while they all export the same
+/// symbol set: rustc references every `#[no_mangle]` symbol of its dependencies. Use once per
+/// FMU crate.
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
-        /// The static description (variables, GUID) of this FMU.
-        pub fn description() -> $crate::Description {
-            $crate::describe::<$model>()
-        }
-
-        /// The registration of the variable table the live instances share.
-        static SHARED_TABLE: $crate::instance::TableSlot<$model> =
-            $crate::instance::TableSlot::new();
-
-        #[allow(missing_docs)]
-        pub mod fmi2_exports {
-            use super::*;
-            use std::os::raw::c_char;
-            use $crate::export as x;
-            use $crate::ffi::*;
-            use $crate::machine::Function as Fun;
-            type M = $model;
-            const CAPS: $crate::Capabilities = <M as $crate::Model>::CAPABILITIES;
-
-            #[no_mangle]
-            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
-                x::get_types_platform()
-            }
-            #[no_mangle]
-            pub extern "C" fn fmi2GetVersion() -> *const c_char {
-                x::get_version()
-            }
-
-            $crate::fmi2_typed_symbols! {
-                (fmi2GetReal, fmi2SetReal, fmi2Real, get_real, set_real)
-                (fmi2GetInteger, fmi2SetInteger, fmi2Integer, get_integer, set_integer)
-                (fmi2GetBoolean, fmi2SetBoolean, fmi2Boolean, get_boolean, set_boolean)
-                (fmi2GetString, fmi2SetString, fmi2String, get_string, set_string)
-            }
-
-            $crate::fmi2_common_symbols!();
-            $crate::fmi2_model_exchange_symbols!();
-        }
+        $crate::export_fmu!(@fmu $model; $crate::fmi2_model_exchange_symbols!(););
     };
-    ($model:ty, CoSimulation) => {
+    // The body; `$interface` adds the interface-specific symbols (FMI 2.0 ME today).
+    (@fmu $model:ty; $($interface:tt)*) => {
         /// The static description (variables, GUID) of this FMU.
         pub fn description() -> $crate::Description {
             $crate::describe::<$model>()
@@ -1312,12 +1274,8 @@ macro_rules! export_fmu {
                 (fmi2GetString, fmi2SetString, fmi2String, get_string, set_string)
             }
 
-            const _: () = assert!(
-                !CAPS.model_exchange,
-                "export_fmu!(Model, CoSimulation) exports no Model Exchange functions, but the \
-                 model declares Capabilities::model_exchange: use export_fmu!(Model)"
-            );
             $crate::fmi2_common_symbols!();
+            $($interface)*
         }
     };
 }
