@@ -146,8 +146,34 @@ pub type GetIntStatusFn = unsafe extern "C" fn(Component, c_int, *mut c_int) -> 
 /// `fmi2GetStringStatus`.
 pub type GetStrStatusFn = unsafe extern "C" fn(Component, c_int, *mut Str) -> Status;
 
-/// The 34 FMI 2.0 Co-Simulation functions, in the standard's order.
-pub const FUNCTIONS: [&str; 34] = [
+/// `fmi2SetTime`.
+pub type SetTimeFn = unsafe extern "C" fn(Component, f64) -> Status;
+/// `fmi2SetContinuousStates`.
+pub type SetStatesFn = unsafe extern "C" fn(Component, *const f64, usize) -> Status;
+/// `fmi2GetDerivatives`, `fmi2GetEventIndicators`, `fmi2GetContinuousStates`,
+/// `fmi2GetNominalsOfContinuousStates`.
+pub type GetVectorFn = unsafe extern "C" fn(Component, *mut f64, usize) -> Status;
+/// `fmi2NewDiscreteStates`.
+pub type NewDiscreteStatesFn = unsafe extern "C" fn(Component, *mut EventInfo) -> Status;
+/// `fmi2CompletedIntegratorStep`.
+pub type CompletedStepFn = unsafe extern "C" fn(Component, c_int, *mut c_int, *mut c_int) -> Status;
+
+/// `fmi2EventInfo`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+#[allow(missing_docs)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: c_int,
+    pub terminate_simulation: c_int,
+    pub nominals_of_continuous_states_changed: c_int,
+    pub values_of_continuous_states_changed: c_int,
+    pub next_event_time_defined: c_int,
+    pub next_event_time: f64,
+}
+
+/// The 34 FMI 2.0 Co-Simulation functions in the standard's order, then the 10 functions
+/// only Model Exchange has.
+pub const FUNCTIONS: [&str; 44] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",
     "fmi2SetDebugLogging",
@@ -182,6 +208,16 @@ pub const FUNCTIONS: [&str; 34] = [
     "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
 ];
 
 /// Index of a function in [`FUNCTIONS`].
@@ -223,6 +259,16 @@ pub enum F {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
 }
 
 impl F {

@@ -8,7 +8,7 @@ use std::ptr;
 use crate::ffi::*;
 use crate::md::{ModelDescription, Ty};
 
-/// The 34 function pointers of one loaded binary.
+/// The 44 function pointers of one loaded binary (Co-Simulation and Model Exchange).
 #[allow(missing_docs)]
 #[derive(Clone, Copy)]
 pub struct Api {
@@ -46,6 +46,16 @@ pub struct Api {
     pub get_integer_status: GetIntStatusFn,
     pub get_boolean_status: GetIntStatusFn,
     pub get_string_status: GetStrStatusFn,
+    pub set_time: SetTimeFn,
+    pub set_continuous_states: SetStatesFn,
+    pub get_derivatives: GetVectorFn,
+    pub get_event_indicators: GetVectorFn,
+    pub get_continuous_states: GetVectorFn,
+    pub get_nominals_of_continuous_states: GetVectorFn,
+    pub enter_event_mode: ComponentFn,
+    pub new_discrete_states: NewDiscreteStatesFn,
+    pub enter_continuous_time_mode: ComponentFn,
+    pub completed_integrator_step: CompletedStepFn,
 }
 
 /// A loaded FMU: its unpacked directory, description and binary.
@@ -162,6 +172,16 @@ impl Fmu {
             get_integer_status: sym!(lib, "fmi2GetIntegerStatus"),
             get_boolean_status: sym!(lib, "fmi2GetBooleanStatus"),
             get_string_status: sym!(lib, "fmi2GetStringStatus"),
+            set_time: sym!(lib, "fmi2SetTime"),
+            set_continuous_states: sym!(lib, "fmi2SetContinuousStates"),
+            get_derivatives: sym!(lib, "fmi2GetDerivatives"),
+            get_event_indicators: sym!(lib, "fmi2GetEventIndicators"),
+            get_continuous_states: sym!(lib, "fmi2GetContinuousStates"),
+            get_nominals_of_continuous_states: sym!(lib, "fmi2GetNominalsOfContinuousStates"),
+            enter_event_mode: sym!(lib, "fmi2EnterEventMode"),
+            new_discrete_states: sym!(lib, "fmi2NewDiscreteStates"),
+            enter_continuous_time_mode: sym!(lib, "fmi2EnterContinuousTimeMode"),
+            completed_integrator_step: sym!(lib, "fmi2CompletedIntegratorStep"),
         };
         let resource_uri = format!("file://{}/resources", dir.path().display());
         Ok(Fmu {

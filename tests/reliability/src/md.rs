@@ -107,6 +107,10 @@ pub struct ModelDescription {
     pub variable_step: bool,
     /// A `<ModelExchange>` element is declared.
     pub model_exchange: bool,
+    /// `numberOfEventIndicators` (nz).
+    pub event_indicators: usize,
+    /// Number of `<ModelStructure><Derivatives>` entries (nx).
+    pub states: usize,
     /// `<LogCategories>` names.
     pub log_categories: Vec<String>,
     /// The variables in document order.
@@ -248,6 +252,14 @@ impl ModelDescription {
                 .unwrap_or(0),
             variable_step: flag(cs, "canHandleVariableCommunicationStepSize"),
             model_exchange: child("ModelExchange").is_some(),
+            event_indicators: root
+                .attribute("numberOfEventIndicators")
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(0),
+            states: child("ModelStructure")
+                .and_then(|m| m.children().find(|n| n.has_tag_name("Derivatives")))
+                .map(|d| d.children().filter(|n| n.has_tag_name("Unknown")).count())
+                .unwrap_or(0),
             log_categories,
             vars,
             default_step,

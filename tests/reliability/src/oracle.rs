@@ -37,6 +37,10 @@ pub enum St {
     Terminated,
     Error,
     Fatal,
+    /// Model Exchange: event mode.
+    EventMode,
+    /// Model Exchange: continuous-time mode.
+    ContinuousTimeMode,
 }
 
 impl St {
@@ -92,6 +96,85 @@ pub const TABLE: [(F, &str); 33] = [
     (F::GetStringStatus, "..xxx.x.."),
 ];
 
+/// The Model Exchange states, in the column order of [`ME_TABLE`].
+pub const ME_STATES: [St; 7] = [
+    St::Instantiated,
+    St::InitializationMode,
+    St::EventMode,
+    St::ContinuousTimeMode,
+    St::Terminated,
+    St::Error,
+    St::Fatal,
+];
+
+/// The standard's table "calling sequence of Model Exchange C functions" (FMI 2.0.5,
+/// section 3.2.3), transcribed row by row: columns instantiated, initializationMode,
+/// eventMode, continuousTimeMode, terminated, error, fatal. Footnotes: 1 and 3 as in
+/// [`TABLE`]; 2 outputs, states and derivatives readable in initialization mode; 4 (event
+/// mode) inputs and tunable parameters; 5 (continuous-time mode) continuous inputs only;
+/// 7 allowed in error, values for debugging only.
+pub const ME_TABLE: [(F, &str); 34] = [
+    (F::GetTypesPlatform, "xxxxxxx"),
+    (F::GetVersion, "xxxxxxx"),
+    (F::SetDebugLogging, "xxxxxx."),
+    (F::FreeInstance, "xxxxxx."),
+    (F::SetupExperiment, "x......"),
+    (F::EnterInitializationMode, "x......"),
+    (F::ExitInitializationMode, ".x....."),
+    (F::Terminate, "..xx..."),
+    (F::Reset, "xxxxxx."),
+    (F::GetReal, ".2xxx7."),
+    (F::GetInteger, ".2xxx7."),
+    (F::GetBoolean, ".2xxx7."),
+    (F::GetString, ".2xxx7."),
+    (F::SetReal, "1345..."),
+    (F::SetInteger, "134...."),
+    (F::SetBoolean, "134...."),
+    (F::SetString, "134...."),
+    (F::GetFmuState, "xxxxx7."),
+    (F::SetFmuState, "xxxxxx."),
+    (F::FreeFmuState, "xxxxxx."),
+    (F::SerializedFmuStateSize, "xxxxxx."),
+    (F::SerializeFmuState, "xxxxx7."),
+    (F::DeSerializeFmuState, "xxxxxx."),
+    (F::GetDirectionalDerivative, ".xxxx7."),
+    (F::EnterEventMode, "..xx..."),
+    (F::NewDiscreteStates, "..x...."),
+    (F::EnterContinuousTimeMode, "..x...."),
+    (F::CompletedIntegratorStep, "...x..."),
+    (F::SetTime, "..xx..."),
+    (F::SetContinuousStates, "...x..."),
+    (F::GetEventIndicators, ".xxxx7."),
+    (F::GetContinuousStates, ".xxxx7."),
+    (F::GetDerivatives, ".xxxx7."),
+    (F::GetNominalsOfContinuousStates, "x.xxx7."),
+];
+
+/// The [`ME_TABLE`] cell of `f` in state `st`; Co-Simulation-only functions (not in the
+/// table) and Co-Simulation states are never allowed.
+pub fn me_cell(f: F, st: St) -> Cell {
+    let Some(col) = ME_STATES.iter().position(|s| *s == st) else {
+        return Cell::No;
+    };
+    let Some((_, row)) = ME_TABLE.iter().find(|(g, _)| *g == f) else {
+        return Cell::No;
+    };
+    match row.as_bytes()[col] {
+        b'x' => Cell::Yes,
+        b'.' => Cell::No,
+        d => Cell::Note(d - b'0'),
+    }
+}
+
+/// The cell of `f` in `st` for an instance of the given interface.
+pub fn cell_in(me: bool, f: F, st: St) -> Cell {
+    if me {
+        me_cell(f, st)
+    } else {
+        cell(f, st)
+    }
+}
+
 /// One cell of [`TABLE`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Cell {
@@ -108,7 +191,10 @@ pub fn cell(f: F, st: St) -> Cell {
     let Some((_, row)) = TABLE.iter().find(|(g, _)| *g == f) else {
         return Cell::No;
     };
-    match row.as_bytes()[st as usize] {
+    let Some(&c) = row.as_bytes().get(st as usize) else {
+        return Cell::No;
+    };
+    match c {
         b'x' => Cell::Yes,
         b'.' => Cell::No,
         d => Cell::Note(d - b'0'),
@@ -123,7 +209,24 @@ pub fn cell(f: F, st: St) -> Cell {
 /// 3 (initializationMode): variability != constant and initial exact, or causality input.
 /// 6 (stepComplete): causality input, or parameter with variability tunable.
 pub fn set_allowed_by_footnote(v: &Var, st: St) -> bool {
-    match cell(F::SetReal, st) {
+    set_allowed_in(false, v, st)
+}
+
+/// [`set_allowed_by_footnote`] for either interface. Model Exchange adds footnote 4 (event
+/// mode: inputs and tunable parameters) and 5 (continuous-time mode: continuous Real inputs).
+pub fn set_allowed_in(me: bool, v: &Var, st: St) -> bool {
+    let f = match v.ty.access() {
+        Ty::Real => F::SetReal,
+        _ => F::SetInteger,
+    };
+    match cell_in(me, f, st) {
+        Cell::Note(4) => {
+            v.causality == Causality::Input
+                || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+        }
+        Cell::Note(5) => {
+            v.causality == Causality::Input && v.variability == Variability::Continuous
+        }
         Cell::Note(1) => {
             v.causality == Causality::Input
                 || (v.variability != Variability::Constant
@@ -149,7 +252,12 @@ pub fn set_allowed_by_footnote(v: &Var, st: St) -> bool {
 ///   standard's table does not list other variables, so an FMU may answer or refuse them.
 /// 7/8 (failed/canceled/error): allowed, values for debugging only.
 pub fn get_allowed_by_footnote(v: &Var, st: St) -> Option<bool> {
-    match cell(F::GetReal, st) {
+    get_allowed_in(false, v, st)
+}
+
+/// [`get_allowed_by_footnote`] for either interface.
+pub fn get_allowed_in(me: bool, v: &Var, st: St) -> Option<bool> {
+    match cell_in(me, F::GetReal, st) {
         Cell::Yes | Cell::Note(7) | Cell::Note(8) => Some(true),
         Cell::Note(2) => (v.causality == Causality::Output).then_some(true),
         _ => Some(false),
@@ -199,6 +307,8 @@ pub const HUGE_STEP: f64 = 1e3;
 /// The oracle's view of one instance.
 #[derive(Clone, Debug)]
 pub struct InstModel {
+    /// Instantiated as `fmi2ModelExchange` (else `fmi2CoSimulation`).
+    pub me: bool,
     /// The state.
     pub st: St,
     /// The communication time.
@@ -217,7 +327,13 @@ pub struct InstModel {
 impl InstModel {
     /// The model after `fmi2Instantiate` or `fmi2Reset`.
     pub fn new(md: &ModelDescription) -> Self {
+        Self::new_in(md, false)
+    }
+
+    /// The model after `fmi2Instantiate` or `fmi2Reset` of the given interface.
+    pub fn new_in(md: &ModelDescription, me: bool) -> Self {
         InstModel {
+            me,
             st: St::Instantiated,
             time: 0.0,
             stop: None,
@@ -249,7 +365,8 @@ impl InstModel {
         values: Option<&[f64]>,
         n: usize,
     ) -> Allowed {
-        if cell(F::SetReal, self.st) == Cell::No {
+        let f = if ty == Ty::Real { F::SetReal } else { F::SetInteger };
+        if self.cell(f) == Cell::No {
             return Allowed::ERROR;
         }
         if n == 0 {
@@ -262,7 +379,7 @@ impl InstModel {
             let Some(v) = md.var(vr, ty) else {
                 return Allowed::ERROR;
             };
-            if ty == Ty::String || !set_allowed_by_footnote(v, self.st) {
+            if ty == Ty::String || !set_allowed_in(self.me, v, self.st) {
                 return Allowed::ERROR;
             }
             if !Self::value_ok(v, value) {
@@ -301,7 +418,7 @@ impl InstModel {
         out_null: bool,
         n: usize,
     ) -> Allowed {
-        if cell(F::GetReal, self.st) == Cell::No {
+        if self.cell(F::GetReal) == Cell::No {
             return Allowed::ERROR;
         }
         if n == 0 {
@@ -321,7 +438,7 @@ impl InstModel {
             if ty == Ty::String {
                 return Allowed::ERROR;
             }
-            match get_allowed_by_footnote(v, self.st) {
+            match get_allowed_in(self.me, v, self.st) {
                 Some(true) => {}
                 Some(false) => return Allowed::ERROR,
                 None => allowed = Allowed::EITHER,
@@ -364,6 +481,73 @@ impl InstModel {
         }
     }
 
+    /// The table cell of `f` in the current state, for this instance's interface.
+    pub fn cell(&self, f: F) -> Cell {
+        cell_in(self.me, f, self.st)
+    }
+
+    /// Expected statuses of an ME vector call (`fmi2SetContinuousStates`, `fmi2Get
+    /// Derivatives`, `fmi2GetEventIndicators`, `fmi2GetContinuousStates`,
+    /// `fmi2GetNominalsOfContinuousStates`) with `n` elements, `null` for a NULL array and
+    /// `finite` whether every value passed in is finite. The expected size is nx, or nz for
+    /// the event indicators; a wrong size, a NULL array or a non-finite state is refused.
+    pub fn expect_vector(
+        &self,
+        md: &ModelDescription,
+        f: F,
+        n: usize,
+        null: bool,
+        finite: bool,
+    ) -> Allowed {
+        if self.cell(f) == Cell::No {
+            return Allowed::ERROR;
+        }
+        let want = if f == F::GetEventIndicators {
+            md.event_indicators
+        } else {
+            md.states
+        };
+        if n != want || (null && n > 0) || !finite {
+            return Allowed::ERROR;
+        }
+        if self.tainted && f != F::SetContinuousStates {
+            return Allowed::EITHER;
+        }
+        Allowed::OK
+    }
+
+    /// Expected statuses of `fmi2SetTime(t)`. FMI 2.0 (section 3.2.1) only says the time
+    /// instant is set; it does not forbid a time before the previous one (an integrator
+    /// repeating a rejected step sets it back), so any finite time in event or
+    /// continuous-time mode is accepted, a non-finite one refused.
+    pub fn expect_set_time(&self, t: f64) -> Allowed {
+        if self.cell(F::SetTime) == Cell::No || !t.is_finite() {
+            Allowed::ERROR
+        } else {
+            Allowed::OK
+        }
+    }
+
+    /// Expected statuses of the mode changes `fmi2EnterEventMode`, `fmi2NewDiscreteStates`,
+    /// `fmi2EnterContinuousTimeMode` and `fmi2CompletedIntegratorStep` (`null`: a NULL
+    /// output pointer), and the state after an `fmi2OK`.
+    pub fn expect_mode(&self, f: F, null: bool) -> (Allowed, St) {
+        if self.cell(f) == Cell::No || null {
+            return (Allowed::ERROR, self.st);
+        }
+        let next = match f {
+            F::EnterEventMode | F::NewDiscreteStates => St::EventMode,
+            F::EnterContinuousTimeMode | F::CompletedIntegratorStep => St::ContinuousTimeMode,
+            _ => self.st,
+        };
+        let allowed = if self.tainted {
+            Allowed::EITHER
+        } else {
+            Allowed::OK
+        };
+        (allowed, next)
+    }
+
     /// Whether a settable variable's value is tracked exactly (for the "nothing changed"
     /// probes): parameters and inputs.
     pub fn tracked(v: &Var) -> bool {
@@ -387,5 +571,15 @@ mod tests {
         assert_eq!(cell(F::GetReal, St::InitializationMode), Cell::Note(2));
         assert_eq!(cell(F::Instantiate, St::Instantiated), Cell::No);
         assert!(Allowed::EITHER.contains(ffi::OK) && !Allowed::OK.contains(ffi::ERROR));
+        for (f, row) in ME_TABLE {
+            assert_eq!(row.len(), ME_STATES.len(), "{f:?}");
+        }
+        assert_eq!(me_cell(F::DoStep, St::EventMode), Cell::No);
+        assert_eq!(me_cell(F::SetReal, St::ContinuousTimeMode), Cell::Note(5));
+        assert_eq!(me_cell(F::SetInteger, St::ContinuousTimeMode), Cell::No);
+        assert_eq!(me_cell(F::NewDiscreteStates, St::ContinuousTimeMode), Cell::No);
+        assert_eq!(me_cell(F::CompletedIntegratorStep, St::ContinuousTimeMode), Cell::Yes);
+        assert_eq!(me_cell(F::GetReal, St::StepComplete), Cell::No);
+        assert_eq!(cell(F::SetTime, St::StepComplete), Cell::No);
     }
 }
