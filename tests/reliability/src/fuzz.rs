@@ -27,7 +27,7 @@ use crate::ffi::{self, Component, FmuState, Status, Str, F};
 use crate::fmu::Fmu;
 use crate::logger;
 use crate::md::{Causality, ModelDescription, Ty};
-use crate::oracle::{cell, Allowed, Cell, InstModel, St, HUGE, HUGE_STEP};
+use crate::oracle::{cell_in, Allowed, Cell, InstModel, St, HUGE, HUGE_STEP};
 use crate::prng::Rng;
 
 /// At most this many live instances of the FMU under test per sequence.
@@ -274,6 +274,19 @@ pub enum Action {
     /// functions).
     NullComponent(u8),
     Hostile(Hostile),
+    /// A Model Exchange function. which: 0 SetTime, 1 SetContinuousStates, 2 GetDerivatives,
+    /// 3 GetEventIndicators, 4 GetContinuousStates, 5 GetNominalsOfContinuousStates,
+    /// 6 EnterEventMode, 7 NewDiscreteStates, 8 EnterContinuousTimeMode,
+    /// 9 CompletedIntegratorStep. `dn` is added to the right array size (nx or nz), `null`
+    /// passes a NULL array or output pointer, `value` is the time (as a delta to the last
+    /// time) or the state value written.
+    Me {
+        i: u8,
+        which: u8,
+        dn: i8,
+        null: bool,
+        value: f64,
+    },
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -460,7 +473,13 @@ pub fn generate(seed: u64, md: &ModelDescription, hostile: bool) -> Vec<Action> 
         name: [0, 0, 0, 0, 1, 2, 3][rng.below(7)],
     };
     if rng.chance(0.95) {
-        out.push(Action::Instantiate(valid(&mut rng)));
+        out.push(Action::Instantiate(
+            if md.model_exchange && rng.chance(0.4) {
+                InstVariant::ModelExchange
+            } else {
+                valid(&mut rng)
+            },
+        ));
     }
     if rng.chance(0.5) {
         out.push(Action::SetupExperiment {
@@ -474,7 +493,7 @@ pub fn generate(seed: u64, md: &ModelDescription, hostile: bool) -> Vec<Action> 
         out.push(Action::Enter(0));
         out.push(Action::Exit(0));
     }
-    let weights: [u32; 22] = [
+    let weights: [u32; 23] = [
         1,  // 0 types/version
         3,  // 1 instantiate
         2,  // 2 free
@@ -497,6 +516,7 @@ pub fn generate(seed: u64, md: &ModelDescription, hostile: bool) -> Vec<Action> 
         3,  // 19 status
         1,  // 20 null component
         u32::from(hostile),
+        u32::from(md.model_exchange) * 16, // 22 ME functions
     ];
     for _ in 0..len {
         let i = rng.below(4) as u8;
@@ -653,6 +673,24 @@ pub fn generate(seed: u64, md: &ModelDescription, hostile: bool) -> Vec<Action> 
                 null_out: rng.chance(0.15),
             },
             20 => Action::NullComponent(rng.below(NULL_COMPONENT_CALLS) as u8),
+            22 => Action::Me {
+                i,
+                which: rng.below(10) as u8,
+                dn: if rng.chance(0.85) {
+                    0
+                } else {
+                    [-1, 1, -2, 3, -100][rng.below(5)]
+                },
+                null: rng.chance(0.05),
+                value: match rng.weighted(&[60, 15, 5, 5, 5, 10]) {
+                    0 => rng.below(1000) as f64 * 1e-4,
+                    1 => -(rng.below(1000) as f64) * 1e-4,
+                    2 => f64::NAN,
+                    3 => f64::INFINITY,
+                    4 => f64::NEG_INFINITY,
+                    _ => special_real(&mut rng).clamp(-1e3, 1e3),
+                },
+            },
             _ => Action::Hostile(match rng.below(5) {
                 0 => Hostile::ForeignComponent(rng.below(NULL_COMPONENT_CALLS) as u8),
                 1 => Hostile::ForeignStateSet(k8(&mut rng)),
@@ -711,13 +749,13 @@ pub struct Outcome {
 #[derive(Clone, Debug)]
 pub struct Coverage {
     /// `counts[f][state][status]`.
-    pub counts: Vec<[[u64; 6]; 9]>,
+    pub counts: Vec<[[u64; 6]; 11]>,
 }
 
 impl Default for Coverage {
     fn default() -> Self {
         Coverage {
-            counts: vec![[[0; 6]; 9]; ffi::FUNCTIONS.len()],
+            counts: vec![[[0; 6]; 11]; ffi::FUNCTIONS.len()],
         }
     }
 }
@@ -780,7 +818,7 @@ impl Coverage {
             .filter_map(|x| x.parse().ok())
             .collect();
         if let [f, st, s, c] = p[..] {
-            if (f as usize) < self.counts.len() && st < 9 && s < 6 {
+            if (f as usize) < self.counts.len() && st < 11 && s < 6 {
                 self.counts[f as usize][st as usize][s as usize] += c;
             }
         }
@@ -1260,7 +1298,8 @@ impl Exec<'_, '_> {
                     }
                     _ => (ptrs.len(), ptrs.as_ptr()),
                 };
-                let allowed = if cell(F::SetDebugLogging, st) == Cell::No {
+                let allowed = if cell_in(self.live[k].model.me, F::SetDebugLogging, st) == Cell::No
+                {
                     Allowed::ERROR
                 } else {
                     match cats {
@@ -1306,7 +1345,8 @@ impl Exec<'_, '_> {
                 };
                 let st = self.live[k].model.st;
                 let stop = start + stop_delta;
-                let mut allowed = if cell(F::SetupExperiment, st) == Cell::No
+                let mut allowed = if cell_in(self.live[k].model.me, F::SetupExperiment, st)
+                    == Cell::No
                     || !start.is_finite()
                     || (*stop_defined != 0 && (!stop.is_finite() || stop < *start))
                 {
@@ -1348,7 +1388,7 @@ impl Exec<'_, '_> {
                 };
                 let m = &self.live[k].model;
                 let st = m.st;
-                let mut allowed = if cell(f, st) == Cell::No {
+                let mut allowed = if cell_in(self.live[k].model.me, f, st) == Cell::No {
                     Allowed::ERROR
                 } else {
                     Allowed::OK
@@ -1365,9 +1405,10 @@ impl Exec<'_, '_> {
                     let m = &mut self.live[k].model;
                     match f {
                         F::EnterInitializationMode => m.st = St::InitializationMode,
+                        F::ExitInitializationMode if m.me => m.st = St::EventMode,
                         F::ExitInitializationMode => m.st = St::StepComplete,
                         F::Terminate => m.st = St::Terminated,
-                        _ => *m = InstModel::new(self.md),
+                        _ => *m = InstModel::new_in(self.md, m.me),
                     }
                 } else {
                     self.probe(k)?;
@@ -1479,6 +1520,18 @@ impl Exec<'_, '_> {
                 self.check(f, None, St::Instantiated, status, allowed, "component=NULL")
             }
             Action::Hostile(h) => self.hostile(*h),
+            Action::Me {
+                i,
+                which,
+                dn,
+                null,
+                value,
+            } => {
+                let Some(k) = self.pick(*i) else {
+                    return Ok(());
+                };
+                self.me_call(k, *which, *dn, *null, *value)
+            }
         }
     }
 
@@ -1580,14 +1633,9 @@ impl Exec<'_, '_> {
             )
         });
         let has_logger = !functions_null && cb.logger.is_some();
-        if !c.is_null() && matches!(v, InstVariant::ModelExchange) && self.md.model_exchange {
-            // An FMU declaring <ModelExchange> must accept it. This oracle models the CS
-            // calling sequence: the ME instance is freed at once (its sequence is the subject
-            // of the ME tests).
-            // SAFETY: a live component just returned.
-            watched(|| unsafe { (api.free_instance)(c) });
-            return Ok(());
-        }
+        // An FMU declaring <ModelExchange> must accept it; the instance lives on and follows
+        // the oracle's Model Exchange table.
+        let me = matches!(v, InstVariant::ModelExchange);
         if !c.is_null() {
             *self.next_id += 1;
             self.live.push(Live {
@@ -1596,7 +1644,7 @@ impl Exec<'_, '_> {
                 env,
                 name: reported_name.clone(),
                 logger: has_logger,
-                model: InstModel::new(self.md),
+                model: InstModel::new_in(self.md, me),
                 warn_log: Some(logging_on != 0),
             });
         }
@@ -1982,12 +2030,14 @@ impl Exec<'_, '_> {
         let Some(slot) = self.take_slot_for(k, slot) else {
             return Ok(());
         };
-        let allowed =
-            if cell(F::GetFmuState, st) == Cell::No || null_arg || !self.md.can_get_set_state {
-                Allowed::ERROR
-            } else {
-                Allowed::OK
-            };
+        let allowed = if cell_in(self.live[k].model.me, F::GetFmuState, st) == Cell::No
+            || null_arg
+            || !self.md.can_get_set_state
+        {
+            Allowed::ERROR
+        } else {
+            Allowed::OK
+        };
         let mut p: FmuState = self.slots[slot].as_ref().map_or(ptr::null_mut(), |s| s.ptr);
         let c = self.live[k].c;
         let arg: *mut FmuState = if null_arg { ptr::null_mut() } else { &mut p };
@@ -2032,14 +2082,16 @@ impl Exec<'_, '_> {
             (Some(s), false) => (s.ptr, s.creator != id),
             _ => (ptr::null_mut(), false),
         };
-        let allowed =
-            if cell(F::SetFmuState, st) == Cell::No || p.is_null() || !self.md.can_get_set_state {
-                Allowed::ERROR
-            } else if cross {
-                Allowed::EITHER
-            } else {
-                Allowed::OK
-            };
+        let allowed = if cell_in(self.live[k].model.me, F::SetFmuState, st) == Cell::No
+            || p.is_null()
+            || !self.md.can_get_set_state
+        {
+            Allowed::ERROR
+        } else if cross {
+            Allowed::EITHER
+        } else {
+            Allowed::OK
+        };
         let c = self.live[k].c;
         // SAFETY: `p` is NULL or a live state of this FMU.
         let status = watched(|| unsafe { (api.set_fmu_state)(c, p) });
@@ -2069,7 +2121,9 @@ impl Exec<'_, '_> {
         let id = self.live[k].id;
         let cross = self.slots[slot].as_ref().is_some_and(|s| s.creator != id);
         let mut p: FmuState = self.slots[slot].as_ref().map_or(ptr::null_mut(), |s| s.ptr);
-        let allowed = if cell(F::FreeFmuState, st) == Cell::No || !self.md.can_get_set_state {
+        let allowed = if cell_in(self.live[k].model.me, F::FreeFmuState, st) == Cell::No
+            || !self.md.can_get_set_state
+        {
             Allowed::ERROR
         } else if null_arg || cross {
             Allowed::EITHER
@@ -2117,7 +2171,7 @@ impl Exec<'_, '_> {
             Some(s) => (s.ptr, s.creator != id),
             None => (ptr::null_mut(), false),
         };
-        let allowed = if cell(F::SerializedFmuStateSize, st) == Cell::No
+        let allowed = if cell_in(self.live[k].model.me, F::SerializedFmuStateSize, st) == Cell::No
             || p.is_null()
             || null_size
             || !self.md.can_serialize_state
@@ -2183,7 +2237,7 @@ impl Exec<'_, '_> {
             SizeArg::Long => base + 1,
             SizeArg::Zero => 0,
         };
-        let mut allowed = if cell(F::SerializeFmuState, st) == Cell::No
+        let mut allowed = if cell_in(self.live[k].model.me, F::SerializeFmuState, st) == Cell::No
             || p.is_null()
             || needed.is_none()
             || (null_buf && size > 0)
@@ -2334,7 +2388,7 @@ impl Exec<'_, '_> {
             }
             Bytes::Empty => (None, None, "NULL, size 0".into()),
         };
-        let allowed = if cell(F::DeSerializeFmuState, st) == Cell::No
+        let allowed = if cell_in(self.live[k].model.me, F::DeSerializeFmuState, st) == Cell::No
             || valid.is_none()
             || null_state
             || !self.md.can_serialize_state
@@ -2495,7 +2549,8 @@ impl Exec<'_, '_> {
                 watched(|| unsafe { (api.cancel_step)(c) }),
             ),
         };
-        let allowed = if cell(f, st) == Cell::No || !capable || null_args {
+        let allowed = if cell_in(self.live[k].model.me, f, st) == Cell::No || !capable || null_args
+        {
             Allowed::ERROR
         } else {
             Allowed::EITHER
@@ -2511,6 +2566,126 @@ impl Exec<'_, '_> {
         );
         self.check(f, Some(k), st, status, allowed, &what)?;
         self.probe(k)
+    }
+
+    /// One Model Exchange function on instance `k` (see [`Action::Me`]); on a CS instance
+    /// every one must be refused.
+    fn me_call(&mut self, k: usize, which: u8, dn: i8, null: bool, value: f64) -> Check {
+        let api = &self.fmu.api;
+        let c = self.live[k].c;
+        let m = self.live[k].model.clone();
+        let st = m.st;
+        let id = self.live[k].id;
+        let what = format!("inst{id}");
+        let size = |want: usize| (want as i64 + i64::from(dn)).max(0) as usize;
+        match which {
+            0 => {
+                let t = m.time + value;
+                let allowed = m.expect_set_time(t);
+                // SAFETY: live component.
+                let status = watched(|| unsafe { (api.set_time)(c, t) });
+                self.note(|| format!("fmi2SetTime(inst{}, {t}) -> {status}", id));
+                self.check(F::SetTime, Some(k), st, status, allowed, &what)?;
+                if status == ffi::OK {
+                    self.live[k].model.time = t;
+                } else {
+                    self.probe(k)?;
+                }
+            }
+            1..=5 => {
+                let f = [
+                    F::SetContinuousStates,
+                    F::GetDerivatives,
+                    F::GetEventIndicators,
+                    F::GetContinuousStates,
+                    F::GetNominalsOfContinuousStates,
+                ][which as usize - 1];
+                let want = if f == F::GetEventIndicators {
+                    self.md.event_indicators
+                } else {
+                    self.md.states
+                };
+                let n = size(want);
+                let mut buf = vec![value; n];
+                let finite = f != F::SetContinuousStates || value.is_finite();
+                let allowed = m.expect_vector(self.md, f, n, null, finite);
+                let p = if null {
+                    ptr::null_mut()
+                } else {
+                    buf.as_mut_ptr()
+                };
+                let status = watched(|| match f {
+                    // SAFETY: live component; `p` is NULL or holds n values.
+                    F::SetContinuousStates => unsafe { (api.set_continuous_states)(c, p, n) },
+                    // SAFETY: as above.
+                    F::GetDerivatives => unsafe { (api.get_derivatives)(c, p, n) },
+                    // SAFETY: as above.
+                    F::GetEventIndicators => unsafe { (api.get_event_indicators)(c, p, n) },
+                    // SAFETY: as above.
+                    F::GetContinuousStates => unsafe { (api.get_continuous_states)(c, p, n) },
+                    // SAFETY: as above.
+                    _ => unsafe { (api.get_nominals_of_continuous_states)(c, p, n) },
+                });
+                self.note(|| {
+                    format!(
+                        "{}(inst{}, n={n}, null={null}, {value}) -> {status}",
+                        f.name(),
+                        id
+                    )
+                });
+                self.check(f, Some(k), st, status, allowed, &what)?;
+                if status == ffi::OK && f != F::SetContinuousStates {
+                    if let Some(bad) = buf.iter().find(|x| !x.is_finite()) {
+                        return Err(self.fail(
+                            format!("{} in {st:?}: non-finite result", f.name()),
+                            format!("{}: returned {bad}", f.name()),
+                        ));
+                    }
+                }
+                if status != ffi::OK {
+                    self.probe(k)?;
+                }
+            }
+            _ => {
+                let f = [
+                    F::EnterEventMode,
+                    F::NewDiscreteStates,
+                    F::EnterContinuousTimeMode,
+                    F::CompletedIntegratorStep,
+                ][which as usize - 6];
+                let takes_pointer = matches!(f, F::NewDiscreteStates | F::CompletedIntegratorStep);
+                let (allowed, next) = m.expect_mode(f, null && takes_pointer);
+                let mut info = ffi::EventInfo::default();
+                let (mut enter, mut term): (c_int, c_int) = (0, 0);
+                let status = watched(|| match f {
+                    // SAFETY: live component.
+                    F::EnterEventMode => unsafe { (api.enter_event_mode)(c) },
+                    // SAFETY: live component.
+                    F::EnterContinuousTimeMode => unsafe { (api.enter_continuous_time_mode)(c) },
+                    // SAFETY: live component; the pointer is NULL or valid.
+                    F::NewDiscreteStates => unsafe {
+                        (api.new_discrete_states)(c, if null { ptr::null_mut() } else { &mut info })
+                    },
+                    // SAFETY: live component; the pointers are NULL or valid.
+                    _ => unsafe {
+                        (api.completed_integrator_step)(
+                            c,
+                            1,
+                            if null { ptr::null_mut() } else { &mut enter },
+                            &mut term,
+                        )
+                    },
+                });
+                self.note(|| format!("{}(inst{}, null={null}) -> {status}", f.name(), id));
+                self.check(f, Some(k), st, status, allowed, &what)?;
+                if status == ffi::OK {
+                    self.live[k].model.st = next;
+                } else {
+                    self.probe(k)?;
+                }
+            }
+        }
+        Ok(())
     }
 
     fn do_step(&mut self, k: usize, t: TimeArg, h: f64, no_prior: c_int) -> Check {
@@ -2600,7 +2775,7 @@ impl Exec<'_, '_> {
     /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)` must be the oracle's time when answered.
     fn check_time(&mut self, k: usize) -> Check {
         let st = self.live[k].model.st;
-        if cell(F::GetRealStatus, st) == Cell::No {
+        if cell_in(self.live[k].model.me, F::GetRealStatus, st) == Cell::No {
             return Ok(());
         }
         let api = self.fmu.api;
@@ -2718,7 +2893,7 @@ impl Exec<'_, '_> {
                 kind == ffi::PENDING_STATUS,
             ),
         };
-        let allowed = if cell(f, st) == Cell::No {
+        let allowed = if cell_in(self.live[k].model.me, f, st) == Cell::No {
             Allowed::ERROR
         } else if meaningful && !null_out {
             Allowed::OK.or(Allowed::DISCARD)
