@@ -575,7 +575,7 @@ unsafe fn set_int_like<M: Model>(
     value: *const c_int,
 ) -> fmi2Status {
     unsafe {
-        with_instance::<M>(c, f, Function::Set, |inst| {
+        with_instance::<M>(c, f, Function::SetDiscrete, |inst| {
             let Some(vrs) = slice(vr, nvr) else {
                 return null_argument(inst, f, "vr");
             };
@@ -632,7 +632,7 @@ pub unsafe fn set_string<M: Model>(
 ) -> fmi2Status {
     let f = "fmi2SetString";
     unsafe {
-        with_instance::<M>(c, f, Function::Set, |inst| {
+        with_instance::<M>(c, f, Function::SetDiscrete, |inst| {
             let Some(vrs) = slice(vr, nvr) else {
                 return null_argument(inst, f, "vr");
             };

@@ -673,6 +673,8 @@ impl<M: Model> Instance<M> {
         // The common case, decided without formatting anything: a finite value for an input
         // within its range (inputs are never enumerations here; those go the full way).
         if var.causality == Causality::Input
+            && (var.variability == Variability::Continuous
+                || self.state != State::ContinuousTimeMode)
             && value.is_finite()
             && var.min.is_none_or(|m| value >= m)
             && var.max.is_none_or(|m| value <= m)
@@ -692,18 +694,27 @@ impl<M: Model> Instance<M> {
         value: f64,
     ) -> Result<(), Status> {
         let name = &var.name;
+        // FMI 2.0 section 3.2.3, footnote 5: in continuous-time mode only continuous inputs
+        // change; tunable parameters and discrete inputs wait for event mode.
+        let continuous_time = self.state == State::ContinuousTimeMode;
         let settable = match var.causality {
-            Causality::Input => true,
+            Causality::Input => !continuous_time || var.variability == Variability::Continuous,
             Causality::Parameter => match self.state {
                 State::Instantiated | State::InitializationMode => {
                     var.variability != Variability::Constant
                 }
+                State::ContinuousTimeMode => false,
                 _ => var.variability == Variability::Tunable,
             },
             _ => false,
         };
         if !settable {
             let why = match (var.causality, var.variability) {
+                (Causality::Input | Causality::Parameter, _) if continuous_time => {
+                    "in continuous-time mode only continuous inputs can be set: call \
+                     fmi2EnterEventMode first"
+                        .to_string()
+                }
                 (Causality::Parameter, Variability::Fixed) => {
                     "it is a fixed parameter: set it before fmi2ExitInitializationMode (or call \
                      fmi2Reset first)"

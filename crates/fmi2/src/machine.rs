@@ -130,8 +130,12 @@ pub enum Function {
     Reset,
     /// `fmi2Get{Real,Integer,Boolean,String}`.
     Get,
-    /// `fmi2Set{Real,Integer,Boolean,String}`.
+    /// `fmi2SetReal`.
     Set,
+    /// `fmi2Set{Integer,Boolean,String}`: as [`Function::Set`], but in Model Exchange never
+    /// in continuous-time mode (FMI 2.0 section 3.2.3: only continuous Real inputs change
+    /// there).
+    SetDiscrete,
     /// `fmi2GetFMUstate` ... `fmi2DeSerializeFMUstate`.
     FmuState,
     GetDirectionalDerivative,
@@ -184,6 +188,7 @@ pub const fn allowed(interface: Interface, function: Function) -> u32 {
         }
         F::Get => INIT | EVENT | CONT | STEP | TERM | ERR,
         F::Set => INST | INIT | EVENT | CONT | STEP,
+        F::SetDiscrete => INST | INIT | EVENT | STEP,
         F::GetDirectionalDerivative => INIT | EVENT | CONT | STEP | TERM | ERR,
         // The functions below belong to one interface only.
         F::SetRealInputDerivatives | F::GetRealOutputDerivatives | F::CancelStep => {
