@@ -2082,9 +2082,13 @@ impl Exec<'_, '_> {
             (Some(s), false) => (s.ptr, s.creator != id),
             _ => (ptr::null_mut(), false),
         };
+        let other_interface = self.slots[slot]
+            .as_ref()
+            .is_some_and(|s| s.snap.me != self.live[k].model.me);
         let allowed = if cell_in(self.live[k].model.me, F::SetFmuState, st) == Cell::No
             || p.is_null()
             || !self.md.can_get_set_state
+            || other_interface
         {
             Allowed::ERROR
         } else if cross {
@@ -2388,8 +2392,14 @@ impl Exec<'_, '_> {
             }
             Bytes::Empty => (None, None, "NULL, size 0".into()),
         };
+        // A state serialized by an instance of the other interface (CS vs ME) is refused: the
+        // layer's policy, since the FMU state holds the interface's state machine.
+        let other_interface = valid
+            .and_then(|j| BLOB_SNAPS.with(|b| b.borrow().get(j).cloned().flatten()))
+            .is_some_and(|snap| snap.me != self.live[k].model.me);
         let allowed = if cell_in(self.live[k].model.me, F::DeSerializeFmuState, st) == Cell::No
             || valid.is_none()
+            || other_interface
             || null_state
             || !self.md.can_serialize_state
         {
@@ -2607,7 +2617,7 @@ impl Exec<'_, '_> {
                 };
                 let n = size(want);
                 let mut buf = vec![value; n];
-                let finite = f != F::SetContinuousStates || value.is_finite();
+                let finite = f != F::SetContinuousStates || n == 0 || value.is_finite();
                 let allowed = m.expect_vector(self.md, f, n, null, finite);
                 let p = if null {
                     ptr::null_mut()

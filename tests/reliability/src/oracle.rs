@@ -146,7 +146,7 @@ pub const ME_TABLE: [(F, &str); 34] = [
     (F::SetContinuousStates, "...x..."),
     (F::GetEventIndicators, ".xxxx7."),
     (F::GetContinuousStates, ".xxxx7."),
-    (F::GetDerivatives, ".xxxx7."),
+    (F::GetDerivatives, "..xxx7."),
     (F::GetNominalsOfContinuousStates, "x.xxx7."),
 ];
 
@@ -365,7 +365,11 @@ impl InstModel {
         values: Option<&[f64]>,
         n: usize,
     ) -> Allowed {
-        let f = if ty == Ty::Real { F::SetReal } else { F::SetInteger };
+        let f = if ty == Ty::Real {
+            F::SetReal
+        } else {
+            F::SetInteger
+        };
         if self.cell(f) == Cell::No {
             return Allowed::ERROR;
         }
@@ -510,7 +514,11 @@ impl InstModel {
         if n != want || (null && n > 0) || !finite {
             return Allowed::ERROR;
         }
-        if self.tainted && f != F::SetContinuousStates {
+        // Reading the states in initialization mode builds the model from the parameters set
+        // so far, which may be refused.
+        if (self.tainted && f != F::SetContinuousStates)
+            || (self.st == St::InitializationMode && self.params_changed)
+        {
             return Allowed::EITHER;
         }
         Allowed::OK
@@ -577,8 +585,14 @@ mod tests {
         assert_eq!(me_cell(F::DoStep, St::EventMode), Cell::No);
         assert_eq!(me_cell(F::SetReal, St::ContinuousTimeMode), Cell::Note(5));
         assert_eq!(me_cell(F::SetInteger, St::ContinuousTimeMode), Cell::No);
-        assert_eq!(me_cell(F::NewDiscreteStates, St::ContinuousTimeMode), Cell::No);
-        assert_eq!(me_cell(F::CompletedIntegratorStep, St::ContinuousTimeMode), Cell::Yes);
+        assert_eq!(
+            me_cell(F::NewDiscreteStates, St::ContinuousTimeMode),
+            Cell::No
+        );
+        assert_eq!(
+            me_cell(F::CompletedIntegratorStep, St::ContinuousTimeMode),
+            Cell::Yes
+        );
         assert_eq!(me_cell(F::GetReal, St::StepComplete), Cell::No);
         assert_eq!(cell(F::SetTime, St::StepComplete), Cell::No);
     }
