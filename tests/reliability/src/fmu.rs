@@ -207,21 +207,18 @@ impl Fmu {
     /// Instantiates as Co-Simulation with the capturing logger (logging off) and environment
     /// `env`; `None` if the FMU returned NULL.
     pub fn instantiate(&self, name: &str, env: usize) -> Option<Instance<'_>> {
+        self.instantiate_as(CO_SIMULATION, name, env)
+    }
+
+    /// As [`Fmu::instantiate`], for `kind` (`CO_SIMULATION` or `MODEL_EXCHANGE`).
+    pub fn instantiate_as(&self, kind: c_int, name: &str, env: usize) -> Option<Instance<'_>> {
         let name = CString::new(name).ok()?;
         let guid = CString::new(self.md.guid.as_str()).ok()?;
         let res = CString::new(self.resource_uri.as_str()).ok()?;
         let cb = crate::logger::callbacks(env);
         // SAFETY: valid NUL-terminated strings and callbacks that outlive the call.
         let c = unsafe {
-            (self.api.instantiate)(
-                name.as_ptr(),
-                CO_SIMULATION,
-                guid.as_ptr(),
-                res.as_ptr(),
-                &cb,
-                0,
-                0,
-            )
+            (self.api.instantiate)(name.as_ptr(), kind, guid.as_ptr(), res.as_ptr(), &cb, 0, 0)
         };
         (!c.is_null()).then_some(Instance { fmu: self, c })
     }

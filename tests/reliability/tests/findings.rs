@@ -4,10 +4,10 @@
 
 use std::ptr;
 
-use seatvib_reliability::ffi::{FmuState, ERROR, OK};
+use seatvib_reliability::ffi::{FmuState, ERROR, MODEL_EXCHANGE, OK};
 use seatvib_reliability::fmu::Fmu;
 use seatvib_reliability::logger;
-use seatvib_reliability::md::{Causality, Initial, Ty};
+use seatvib_reliability::md::{Causality, Initial, Ty, Variability};
 
 fn fmus() -> Vec<Fmu> {
     Fmu::load_all().unwrap_or_else(|e| panic!("{e}"))
@@ -386,4 +386,53 @@ fn state_handle_passed_as_a_pointer_to_one_is_refused() {
         inst.step(h, h).unwrap();
         logger::clear();
     }
+}
+
+/// FMI 2.0 ME calling-sequence table (section 3.2.3): in continuous-time mode fmi2SetInteger,
+/// fmi2SetBoolean and fmi2SetString are not allowed, and fmi2SetReal only for continuous
+/// inputs (footnote 5); a tunable parameter waits for event mode, where it is accepted. The
+/// layer allowed all of them (fmi-fuzz, ME sequences).
+#[test]
+fn continuous_time_mode_refuses_discrete_sets_and_tunables() {
+    let _alone = seatvib_reliability::rss_exclusive();
+    let mut tunables = 0;
+    for fmu in fmus() {
+        let api = &fmu.api;
+        let mut inst = fmu.instantiate_as(MODEL_EXCHANGE, "ct", 3).unwrap();
+        inst.initialize(0.0).unwrap(); // now in event mode
+                                       // SAFETY: live component.
+        assert_eq!(unsafe { (api.enter_continuous_time_mode)(inst.c) }, OK);
+        let one: i32 = 1;
+        // SAFETY: live component; n = 0 arrays are not read.
+        unsafe {
+            assert_eq!((api.set_integer)(inst.c, ptr::null(), 0, &one), ERROR);
+            assert_eq!((api.set_boolean)(inst.c, ptr::null(), 0, &one), ERROR);
+            assert_eq!((api.set_string)(inst.c, ptr::null(), 0, ptr::null()), ERROR);
+        }
+        for v in fmu.md.vars.iter().filter(|v| {
+            v.ty.access() == Ty::Real
+                && v.causality == Causality::Parameter
+                && v.variability == Variability::Tunable
+        }) {
+            tunables += 1;
+            let value = v.start.unwrap_or(0.0);
+            // SAFETY: live component, one value.
+            let ct = unsafe { (api.set_real)(inst.c, &v.vr, 1, &value) };
+            assert_eq!(
+                ct,
+                ERROR,
+                "{}: {} in continuous-time mode",
+                fmu.id(),
+                v.name
+            );
+            // SAFETY: live component.
+            assert_eq!(unsafe { (api.enter_event_mode)(inst.c) }, OK);
+            // SAFETY: live component, one value.
+            let ev = unsafe { (api.set_real)(inst.c, &v.vr, 1, &value) };
+            assert_eq!(ev, OK, "{}: {} in event mode", fmu.id(), v.name);
+            // SAFETY: live component.
+            assert_eq!(unsafe { (api.enter_continuous_time_mode)(inst.c) }, OK);
+        }
+    }
+    assert!(tunables > 0, "no FMU has a tunable Real parameter to test");
 }
