@@ -766,6 +766,27 @@ impl Coverage {
         self.counts[f as usize][st as usize][s] += 1;
     }
 
+    /// Checked calls counted, and of them the Model Exchange ones: calls of the ten
+    /// ME-only functions or in event or continuous-time mode (ME calls of the common
+    /// functions in instantiated, initialization, terminated or error are not told apart).
+    pub fn me_calls(&self) -> (u64, u64) {
+        let mut all = 0;
+        let mut me = 0;
+        for (f, row) in self.counts.iter().enumerate() {
+            for (st, statuses) in row.iter().enumerate() {
+                let n: u64 = statuses.iter().sum();
+                all += n;
+                if f >= F::SetTime as usize
+                    || st == St::EventMode as usize
+                    || st == St::ContinuousTimeMode as usize
+                {
+                    me += n;
+                }
+            }
+        }
+        (all, me)
+    }
+
     /// Distinct (function, state, status) triples seen.
     pub fn cases(&self) -> usize {
         self.counts

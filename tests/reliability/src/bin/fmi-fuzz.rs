@@ -712,7 +712,11 @@ fn parent(args: &Args) -> Result<ExitCode, String> {
     println!("\n| FMU | sequences | calls | (function, state) pairs | (function, state, status) cases | failures | time |");
     println!("|---|---:|---:|---:|---:|---:|---:|");
     let mut total = (0u64, 0u64, 0u64);
+    let (mut checked, mut me) = (0u64, 0u64);
     for (id, t) in &rows {
+        let (a, m) = t.coverage.me_calls();
+        checked += a;
+        me += m;
         println!(
             "| {id} | {} | {} | {} | {} | {} | {:.0} s |",
             t.sequences,
@@ -732,11 +736,15 @@ fn parent(args: &Args) -> Result<ExitCode, String> {
         }
     }
     println!(
-        "fmi-fuzz: {} sequences, {} calls, {} failures ({} distinct)",
+        "fmi-fuzz: {} sequences, {} calls, {} failures ({} distinct); Model Exchange: {} of {} \
+         checked calls ({:.1} %) to ME functions or in event/continuous-time mode",
         total.0,
         total.1,
         total.2,
-        groups.len()
+        groups.len(),
+        me,
+        checked,
+        100.0 * me as f64 / checked.max(1) as f64
     );
     Ok(if total.2 == 0 {
         ExitCode::SUCCESS
