@@ -61,7 +61,7 @@ pub enum InstVariant {
     NullGuid,
     /// A GUID of another FMU.
     WrongGuid,
-    /// `fmi2ModelExchange`.
+    /// `fmi2ModelExchange`: the instance lives on and follows the oracle's ME table.
     ModelExchange,
     /// An `fmuType` that is neither.
     BadType(c_int),

@@ -1,4 +1,8 @@
-//! The oracle: an independent model of the FMI 2.0 Co-Simulation calling sequence.
+//! The oracle: an independent model of the FMI 2.0 Co-Simulation and Model Exchange calling
+//! sequences.
+//!
+//! Model Exchange: [`ME_TABLE`] (FMI 2.0.5 section 3.2.3) over [`ME_STATES`]; an
+//! [`InstModel`] records its interface (`me`) and [`InstModel::cell`] picks the table.
 //!
 //! [`TABLE`] is the standard's table "calling sequence of Co-Simulation C functions"
 //! (FMI 2.0.4, section 4.2.4), transcribed row by row: for each function and each of the
