@@ -4,8 +4,7 @@
 
 mod common;
 
-use common::{allocations, vrs_of, CountingAllocator, Driver, Exports};
-use controller_fmu::fmi2_exports as fmu;
+use common::{allocations, vrs_of, CountingAllocator, Driver};
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;
@@ -18,16 +17,7 @@ fn controller_step_allocates_nothing() {
     let inputs = vrs_of(&table, &names);
     let outputs = vrs_of(&table, &["Fx", "Fz", "My"]);
     let mut ctrl = Driver::start(
-        Exports {
-            instantiate: fmu::fmi2Instantiate,
-            setup_experiment: fmu::fmi2SetupExperiment,
-            enter_initialization_mode: fmu::fmi2EnterInitializationMode,
-            exit_initialization_mode: fmu::fmi2ExitInitializationMode,
-            set_real: fmu::fmi2SetReal,
-            get_real: fmu::fmi2GetReal,
-            do_step: fmu::fmi2DoStep,
-            free_instance: fmu::fmi2FreeInstance,
-        },
+        exports_of!(controller_fmu::fmi2_exports).0,
         &controller_fmu::description().guid,
     );
     let h = 1e-3;

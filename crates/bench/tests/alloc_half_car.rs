@@ -5,8 +5,7 @@
 
 mod common;
 
-use common::{assert_steps_allocate_nothing, CountingAllocator, Exports};
-use half_car_fmu::fmi2_exports as fmu;
+use common::{assert_steps_allocate_nothing, CountingAllocator};
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;
@@ -14,16 +13,7 @@ static GLOBAL: CountingAllocator = CountingAllocator;
 #[test]
 fn half_car_step_allocates_nothing() {
     assert_steps_allocate_nothing(
-        Exports {
-            instantiate: fmu::fmi2Instantiate,
-            setup_experiment: fmu::fmi2SetupExperiment,
-            enter_initialization_mode: fmu::fmi2EnterInitializationMode,
-            exit_initialization_mode: fmu::fmi2ExitInitializationMode,
-            set_real: fmu::fmi2SetReal,
-            get_real: fmu::fmi2GetReal,
-            do_step: fmu::fmi2DoStep,
-            free_instance: fmu::fmi2FreeInstance,
-        },
+        exports_of!(half_car_fmu::fmi2_exports).0,
         &half_car_fmu::description(),
     );
 }

@@ -6,8 +6,7 @@
 
 mod common;
 
-use common::{allocations, vrs_of, vrs_with, CountingAllocator, Driver, Exports};
-use plant_fmu::fmi2_exports as fmu;
+use common::{allocations, vrs_of, vrs_with, CountingAllocator, Driver};
 use seatvib_fmi2::Causality;
 
 #[global_allocator]
@@ -15,16 +14,7 @@ static GLOBAL: CountingAllocator = CountingAllocator;
 
 fn start() -> Driver {
     Driver::start(
-        Exports {
-            instantiate: fmu::fmi2Instantiate,
-            setup_experiment: fmu::fmi2SetupExperiment,
-            enter_initialization_mode: fmu::fmi2EnterInitializationMode,
-            exit_initialization_mode: fmu::fmi2ExitInitializationMode,
-            set_real: fmu::fmi2SetReal,
-            get_real: fmu::fmi2GetReal,
-            do_step: fmu::fmi2DoStep,
-            free_instance: fmu::fmi2FreeInstance,
-        },
+        exports_of!(plant_fmu::fmi2_exports).0,
         &plant_fmu::description().guid,
     )
 }
