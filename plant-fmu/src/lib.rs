@@ -8,13 +8,30 @@
 //! ([`documentation_html`]).
 
 use seatvib_fmi2::{
-    Capabilities, DefaultExperiment, Known, Model, ModelInfo, TableBuilder, Unknown,
-    Variable as Var,
+    Capabilities, DefaultExperiment, EnumType, Known, Model, ModelInfo, TableBuilder, Unknown,
+    VarType, Variable as Var,
 };
 use seatvib_model::{
-    HeadPoint, InputVec, LinearModel, Params, PlantSimulator, Vec10, Vec5, HEAD_POINT_PARAMETERS,
-    N_PARAMS, PARAMETERS,
+    HeadPoint, InputVec, LinearModel, Params, PlantSimulator, SeatInput, Vec10, Vec5,
+    HEAD_POINT_PARAMETERS, N_PARAMS, N_SEAT_DISPLACEMENTS, PARAMETERS, SEAT_INPUT_ITEMS,
 };
+
+/// The `seat_input` parameter's type: where the body's seat displacements come from.
+static SEAT_INPUT: EnumType = EnumType {
+    name: "SeatInput",
+    items: SEAT_INPUT_ITEMS,
+};
+
+/// The integrated seat displacements: (name, unit, display unit, the input velocity).
+const INTEGRATED: [(&str, &str, &str, &str); N_SEAT_DISPLACEMENTS] = [
+    ("seat_x_integrated", "m", "mm", "seat_vx"),
+    ("seat_z_integrated", "m", "mm", "seat_vz"),
+    ("seat_pitch_integrated", "rad", "deg", "seat_pitch_rate"),
+];
+
+/// Number of continuous states in Model Exchange: the body's ten and the three integrated
+/// seat displacements.
+const N_ME_STATES: usize = 10 + N_SEAT_DISPLACEMENTS;
 
 /// Names, units, display units and descriptions of the nine inputs, in the order of the
 /// model's input vector v = [xs, zs, thetas, xs', zs', thetas', Fx, Fz, My].
@@ -115,6 +132,14 @@ pub struct PlantVars {
     /// The two head-point parameters ([`HEAD_POINT_PARAMETERS`]), declared after the outputs
     /// so that every other value reference is what it was before they existed.
     head_point: usize,
+    /// The `seat_input` Enumeration parameter (declared after the head point, like every
+    /// later variable, so no earlier value reference moves).
+    seat_input: usize,
+    /// The first of the three integrated seat displacements (outputs; states in ME).
+    integrated: usize,
+    /// The first of their three derivatives (locals equal to the seat velocity inputs; the
+    /// state derivatives in ME).
+    integrated_rates: usize,
 }
 
 /// Number of outputs (one block of value references, see [`PlantVars`]).
@@ -168,6 +193,10 @@ impl Plant {
         out[15] = head_ax;
         out[16] = head_az;
         out[17..].copy_from_slice(&loads);
+        values[vars.integrated..vars.integrated + N_SEAT_DISPLACEMENTS]
+            .copy_from_slice(&self.sim.seat);
+        values[vars.integrated_rates..vars.integrated_rates + N_SEAT_DISPLACEMENTS]
+            .copy_from_slice(&v.as_slice()[3..6]);
     }
 }
 
@@ -189,7 +218,7 @@ impl Model for Plant {
             stop_time: 10.0,
             step_size: 1e-3,
         },
-        enum_types: &[],
+        enum_types: &[&SEAT_INPUT],
     };
 
     const CAPABILITIES: Capabilities = Capabilities {
@@ -198,47 +227,82 @@ impl Model for Plant {
         ..Capabilities::CO_SIMULATION
     };
 
-    /// The ten states x = [q; q'] are the outputs x1 .. s3_dot.
+    /// The thirteen states: x = [q; q'] (the outputs x1 .. s3_dot), then the integrated seat
+    /// displacements (the outputs seat_x_integrated ..), in both seat_input modes (the count
+    /// is fixed by modelDescription.xml; they drive the body only in velocity mode).
     fn state_vars(vars: &PlantVars) -> Vec<usize> {
-        (vars.outputs..vars.outputs + 10).collect()
+        (vars.outputs..vars.outputs + 10)
+            .chain(vars.integrated..vars.integrated + N_SEAT_DISPLACEMENTS)
+            .collect()
     }
 
-    /// der(q) = q' (the outputs x1_dot ..), der(q') = q'' (the outputs x1_ddot ..).
+    /// der(q) = q' (the outputs x1_dot ..), der(q') = q'' (the outputs x1_ddot ..), der(seat
+    /// displacement) = seat velocity input (the locals seat_x_integrated_dot ..).
     fn derivative_vars(vars: &PlantVars) -> Vec<usize> {
-        (vars.outputs + 5..vars.outputs + 15).collect()
+        (vars.outputs + 5..vars.outputs + 15)
+            .chain(vars.integrated_rates..vars.integrated_rates + N_SEAT_DISPLACEMENTS)
+            .collect()
     }
 
     fn continuous_states(&self, x: &mut [f64]) {
-        x.copy_from_slice(self.sim.x.as_slice());
+        x[..10].copy_from_slice(self.sim.x.as_slice());
+        x[10..N_ME_STATES].copy_from_slice(&self.sim.seat);
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) {
-        self.sim.x.as_mut_slice().copy_from_slice(x);
+        self.sim.x.as_mut_slice().copy_from_slice(&x[..10]);
+        self.sim.seat.copy_from_slice(&x[10..N_ME_STATES]);
     }
 
     fn derivatives(&self, vars: &PlantVars, values: &[f64], _t: f64, dx: &mut [f64]) {
         let v = Self::input_vector(vars, values);
         let qdd = self.sim.accelerations(&v);
         dx[..5].copy_from_slice(&self.sim.x.as_slice()[5..]);
-        dx[5..].copy_from_slice(qdd.as_slice());
+        dx[5..10].copy_from_slice(qdd.as_slice());
+        dx[10..N_ME_STATES].copy_from_slice(&v.as_slice()[3..6]);
     }
 
+    /// Exact partials, with the same sparsity in both seat_input modes (ModelStructure is
+    /// fixed): the body sees the effective input v_e = [p; r; u], p the seat displacement
+    /// inputs (displacement_and_velocity) or the integrated seat states 10..13 (velocity).
+    /// A pair that is structural in one mode only answers 0.0 in the other.
     fn partial(&self, vars: &PlantVars, unknown: Unknown, known: Known) -> Option<f64> {
         let m = self.sim.model();
-        // The row of x' = A x + B v, or of an output y = C x + D v.
+        let velocity = self.sim.seat_input() == SeatInput::Velocity;
         let input = |vr: usize| vr.checked_sub(vars.inputs).filter(|&i| i < 9);
+        // d v_e[i] / d (seat displacement input i), d v_e[i] / d (integrated state i), i < 3.
+        let (by_input, by_state) = if velocity { (0.0, 1.0) } else { (1.0, 0.0) };
+        // The row of x' = A x + B v_e, or of an output y = C x + D v_e.
         let state_row = |row: usize| -> Option<f64> {
             match known {
-                Known::State(j) => (m.a[(row, j)] != 0.0 || row >= 5).then_some(m.a[(row, j)]),
+                Known::State(j) if j < 10 => {
+                    (m.a[(row, j)] != 0.0 || row >= 5).then_some(m.a[(row, j)])
+                }
+                Known::State(j) => (row >= 5).then_some(m.b[(row, j - 10)] * by_state),
                 Known::Input(vr) => {
                     let i = input(vr)?;
-                    (row >= 5).then_some(m.b[(row, i)])
+                    let scale = if i < 3 { by_input } else { 1.0 };
+                    (row >= 5).then_some(m.b[(row, i)] * scale)
                 }
             }
         };
+        let integrated = |vr: usize| {
+            vr.checked_sub(vars.integrated)
+                .filter(|&i| i < N_SEAT_DISPLACEMENTS)
+        };
         let output = match unknown {
-            Unknown::Derivative(i) => return state_row(i),
-            Unknown::Output(vr) => vr.checked_sub(vars.outputs).filter(|&o| o < N_OUTPUTS)?,
+            Unknown::Derivative(i) if i < 10 => return state_row(i),
+            // der(seat displacement i) = seat velocity input i.
+            Unknown::Derivative(i) => {
+                return match known {
+                    Known::Input(vr) if input(vr) == Some(3 + i - 10) => Some(1.0),
+                    _ => None,
+                };
+            }
+            Unknown::Output(vr) => match integrated(vr) {
+                Some(i) => return (known == Known::State(10 + i)).then_some(1.0),
+                None => vr.checked_sub(vars.outputs).filter(|&o| o < N_OUTPUTS)?,
+            },
         };
         match output {
             // Positions and rates are states: no feedthrough.
@@ -264,7 +328,8 @@ impl Model for Plant {
                 }
                 Some(sum)
             }
-            // seat loads: k (x - xs) + c (x' - xs') - F, per axis a = 0, 1, 2.
+            // seat loads: k (x - xs) + c (x' - xs') - F, per axis a = 0, 1, 2 (xs: the
+            // input or the integrated state).
             _ => {
                 let a = output - 17;
                 let p = &m.params;
@@ -272,8 +337,9 @@ impl Model for Plant {
                 match known {
                     Known::State(j) if j == a => Some(k),
                     Known::State(j) if j == a + 5 => Some(c),
+                    Known::State(j) if j == a + 10 => Some(-k * by_state),
                     Known::Input(vr) => match input(vr)? {
-                        i if i == a => Some(-k),
+                        i if i == a => Some(-k * by_input),
                         i if i == a + 3 => Some(-c),
                         i if i == a + 6 => Some(-1.0),
                         _ => None,
@@ -383,11 +449,46 @@ impl Model for Plant {
                 .iter()
                 .map(|p| Var::parameter(p.name, p.default, p.unit, p.description)),
         );
+        let seat_input = t.add(
+            Var::parameter(
+                "seat_input",
+                1.0,
+                None,
+                "Where the seat displacements come from: displacement_and_velocity (1, \
+                 default): the inputs seat_x, seat_z, seat_pitch and their rates; velocity (2): \
+                 only seat_vx, seat_vz, seat_pitch_rate, integrated by the plant exactly for \
+                 velocities held over each step (the seat ramps within the step; the \
+                 displacement inputs are ignored); for force/velocity (power-bond) vehicles",
+            )
+            .with_type(VarType::Enumeration(&SEAT_INPUT)),
+        );
+        let integrated = t.add_all(INTEGRATED.iter().map(|&(name, unit, display, rate)| {
+            Var::output(
+                name,
+                Some(unit),
+                format!(
+                    "Integral of {rate} from 0 at initialization (the seat displacement the \
+                     body sees in seat_input = velocity; a state in Model Exchange)"
+                ),
+            )
+            .with_display_unit(display)
+        }));
+        let integrated_rates = t.add_all(INTEGRATED.iter().map(|&(name, unit, _, rate)| {
+            Var::local(
+                format!("{name}_dot"),
+                Some(rate_unit(unit)),
+                format!("Derivative of {name}: the input {rate}"),
+            )
+            .with_dependencies(&[inputs + INPUTS.iter().position(|i| i.0 == rate).expect("rate")])
+        }));
         PlantVars {
             params,
             inputs,
             outputs: positions,
             head_point,
+            seat_input,
+            integrated,
+            integrated_rates,
         }
     }
 
@@ -398,8 +499,9 @@ impl Model for Plant {
         let model = LinearModel::new(&params).map_err(|e| e.to_string())?;
         let mut offsets = [0.0; 2];
         offsets.copy_from_slice(&values[vars.head_point..vars.head_point + 2]);
+        let seat_input = SeatInput::from_item(values[vars.seat_input])?;
         let plant = Plant {
-            sim: PlantSimulator::new(model),
+            sim: PlantSimulator::with_seat_input(model, seat_input),
             head_point: HeadPoint::from_array(&offsets)?,
         };
         let v = Self::input_vector(vars, values);
@@ -430,28 +532,32 @@ impl Model for Plant {
         Ok(())
     }
 
+    /// The body state x (10 f64), then the integrated seat displacements (3 f64).
     fn save_state(&self, out: &mut Vec<u8>) {
-        for s in self.sim.x.iter() {
+        for s in self.sim.x.iter().chain(&self.sim.seat) {
             out.extend_from_slice(&s.to_le_bytes());
         }
     }
 
     fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        if bytes.len() != 80 {
+        if bytes.len() != 8 * N_ME_STATES {
             return Err(format!(
-                "plant state must be 80 bytes (10 f64), got {}",
+                "plant state must be {} bytes (10 body states and 3 integrated seat \
+                 displacements, f64), got {}",
+                8 * N_ME_STATES,
                 bytes.len()
             ));
         }
-        let mut x = Vec10::zeros();
+        let mut numbers = [0.0; N_ME_STATES];
         for (i, chunk) in bytes.chunks_exact(8).enumerate() {
             let value = f64::from_le_bytes(chunk.try_into().expect("8 bytes"));
             if !value.is_finite() {
                 return Err(format!("plant state entry {i} is not finite"));
             }
-            x[i] = value;
+            numbers[i] = value;
         }
-        self.sim.set_state(x);
+        self.sim.set_state(Vec10::from_column_slice(&numbers[..10]));
+        self.sim.seat.copy_from_slice(&numbers[10..]);
         Ok(())
     }
 }
@@ -523,13 +629,86 @@ pub fn documentation_html() -> String {
          point at head_point_x (forward), head_point_z (upward) from the head centre G2 along \
          the head axes, e.g. a bite bar; both default to 0 (G2), which changes nothing. They \
          change no dynamics. A calibrated set (presets/iso5982-mean.ssv) moves the point to \
-         match ISO 5982 seat-to-head transmissibility.</p>\n"
+         match ISO 5982 seat-to-head transmissibility.</p>\n\
+         <h2>Seat input modes (seat_input)</h2><p>displacement_and_velocity (default): the \
+         seat displacements seat_x, seat_z, seat_pitch and the velocities seat_vx, seat_vz, \
+         seat_pitch_rate are inputs, each held over the step. velocity: for vehicles that give \
+         a velocity only (force/velocity power bonds: OSP LinearMechanicalPort, 20-sim, \
+         Modelica flanges): the plant reads seat_vx, seat_vz, seat_pitch_rate only and \
+         integrates them itself into seat_x_integrated, seat_z_integrated, \
+         seat_pitch_integrated (0 at initialization, saved and restored with the FMU state). \
+         Exact means: with the velocity r held over a step of length h, the seat moves as \
+         p + r t, t in [0, h] (piecewise linear, continuous), and the body state at the end of \
+         the step is the exact solution for that motion (matrix exponential of the body plus \
+         a seat integrator). Seat accelerations are not taken (no first-order hold): the held \
+         velocity keeps displacement and velocity consistent, and a power-bond vehicle gives \
+         its velocity, not its acceleration, at the port. In Model Exchange the three \
+         integrated displacements are always continuous states with derivative the seat \
+         velocity inputs; in displacement_and_velocity mode they only integrate the velocity \
+         inputs (a diagnostic) and the body does not see them.</p>\n"
     )
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use seatvib_fmi2::describe_with_vars;
+
+    fn start(seat_input: f64) -> (PlantVars, Vec<f64>, Plant) {
+        let (description, vars) = describe_with_vars::<Plant>();
+        let mut values = description.start_values();
+        values[vars.seat_input] = seat_input;
+        let plant = Plant::initialize(&vars, &mut values).expect("valid");
+        (vars, values, plant)
+    }
+
+    /// Velocity mode through the model interface: the integrated displacements are outputs,
+    /// drive the body (the displacement inputs change nothing), and are saved and restored.
+    #[test]
+    fn velocity_mode_integrates_saves_and_restores_the_seat() {
+        let (vars, mut values, mut plant) = start(2.0);
+        assert_eq!(values[vars.integrated + 1], 0.0);
+        let h = 1e-3;
+        for k in 0..300 {
+            values[vars.inputs + 4] = 0.1 * (k as f64 * 0.05).sin();
+            values[vars.inputs + 1] = 1e3; // ignored in velocity mode
+            plant
+                .do_step(&vars, &mut values, k as f64 * h, h)
+                .expect("step");
+        }
+        let integral: f64 = (0..300).map(|k| h * 0.1 * (k as f64 * 0.05).sin()).sum();
+        assert!((values[vars.integrated + 1] - integral).abs() <= 1e-15);
+        assert!(
+            values[vars.outputs + 1].abs() < 0.1,
+            "z1 follows the integral, not 1e3"
+        );
+        let mut bytes = Vec::new();
+        plant.save_state(&mut bytes);
+        assert_eq!(bytes.len(), 8 * N_ME_STATES);
+        let mut copy_values = values.clone();
+        let mut copy = Plant::initialize(&vars, &mut copy_values).expect("valid");
+        copy.load_state(&bytes).expect("restore");
+        for k in 300..400 {
+            plant
+                .do_step(&vars, &mut values, k as f64 * h, h)
+                .expect("step");
+            copy.do_step(&vars, &mut copy_values, k as f64 * h, h)
+                .expect("step");
+        }
+        assert_eq!(values, copy_values);
+        assert!(copy.load_state(&bytes[..80]).is_err());
+    }
+
+    #[test]
+    fn a_seat_input_outside_the_enumeration_is_refused() {
+        let (description, vars) = describe_with_vars::<Plant>();
+        for bad in [0.0, 3.0] {
+            let mut values = description.start_values();
+            values[vars.seat_input] = bad;
+            let e = Plant::initialize(&vars, &mut values).expect_err("refused");
+            assert!(e.contains("seat_input"), "{e}");
+        }
+    }
 
     /// The run-time chosen (AVX where available) step is bit-identical to the baseline one.
     #[test]

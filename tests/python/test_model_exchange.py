@@ -3,6 +3,11 @@ response from the reference matrices, CS vs ME with the same held inputs, and th
 directional derivatives against A, B (reference.json) and C, D (written out here from the
 reference parameters), and a central finite difference through the FMU.
 
+The ME states are the body's ten x = [q; q'] and the three integrated seat displacements
+(seat_x_integrated ..., derivative the seat velocity inputs; issue 14), in both seat_input
+modes: the reference A, B, C, D are extended to them here (in velocity mode the body sees the
+integrated states instead of the displacement inputs).
+
 The references are independent of the code under test: scipy's matrix exponential of the
 reference A, B, and the output equations transcribed from SPEC (head and seat loads)."""
 
@@ -21,6 +26,10 @@ from fmpy.fmi2 import FMU2Model, FMU2Slave
 from conftest import INPUTS, OUTPUTS, STATES
 
 H = 1e-3
+# the three integrated seat displacements: ME states 10..12 (issue 14)
+INTEGRATED = ["seat_x_integrated", "seat_z_integrated", "seat_pitch_integrated"]
+ME_STATES = STATES + INTEGRATED
+VELOCITY_MODE = 2  # seat_input = velocity
 
 
 def _rel(err: np.ndarray, ref: np.ndarray) -> float:
@@ -72,8 +81,12 @@ class _ME:
         self.fmu.instantiate()
         self.fmu.setupExperiment(startTime=0.0)
         vr = {v.name: v.valueReference for v in md.modelVariables}
+        kind = {v.name: v.type for v in md.modelVariables}
         for name, value in (parameters or {}).items():
-            self.fmu.setReal([vr[name]], [value])
+            if kind[name] == "Enumeration":
+                self.fmu.setInteger([vr[name]], [int(value)])
+            else:
+                self.fmu.setReal([vr[name]], [value])
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
         self.fmu.newDiscreteStates()
@@ -133,7 +146,7 @@ def test_cs_and_me_agree_with_held_inputs(plant_dir, plant_md):
         sol = solve_ivp(me.rhs, (i * H, (i + 1) * H), x, method="DOP853", rtol=1e-12, atol=1e-15)
         x = sol.y[:, -1]
         x_cs = np.array(cs.getReal(state_vr))
-        worst = max(worst, float(np.max(np.abs(x - x_cs))))
+        worst = max(worst, float(np.max(np.abs(x[:10] - x_cs))))
         scale = max(scale, float(np.max(np.abs(x_cs))))
     me.close()
     cs.terminate()
@@ -145,16 +158,35 @@ def test_cs_and_me_agree_with_held_inputs(plant_dir, plant_md):
 # ---- directional derivatives ---------------------------------------------------------------
 
 
-def _output_matrices(reference, head_point: dict | None = None):
-    """C, D of the plant's outputs over x = [q; q'] and v = INPUTS, from SPEC's equations with
-    the reference parameters (rows in OUTPUTS order); `head_point` holds head_point_x/z when the
-    head output point is off G2."""
+def _state_matrices(reference, velocity: bool):
+    """(A13, B13) of the 13 ME states [x; p] (p the integrated seat displacements) over the
+    inputs v = INPUTS: p' = the seat velocity inputs; the body's x' = A x + B v_e with v_e the
+    inputs, or in velocity mode the inputs with their displacements replaced by p."""
+    A, B = reference.A, reference.B
+    A13 = np.zeros((13, 13))
+    B13 = np.zeros((13, 9))
+    A13[:10, :10] = A
+    B13[:10] = B
+    if velocity:
+        A13[:10, 10:] = B[:, :3]
+        B13[:10, :3] = 0.0
+    B13[10:, 3:6] = np.eye(3)
+    return A13, B13
+
+
+def _output_matrices(reference, head_point: dict | None = None, velocity: bool = False):
+    """C, D of the plant's outputs OUTPUTS + INTEGRATED over the ME states ME_STATES and
+    v = INPUTS, from SPEC's equations with the reference parameters (rows in that order);
+    `head_point` holds head_point_x/z when the head output point is off G2; `velocity`: the
+    seat_input = velocity mode (the seat displacement the body sees is the integrated state)."""
     head_point = head_point or {}
-    A, B, p = reference.A, reference.B, reference.p
-    C = np.zeros((len(OUTPUTS), 10))
-    D = np.zeros((len(OUTPUTS), 9))
-    C[:10] = np.eye(10)
-    C[10:15], D[10:15] = A[5:], B[5:]
+    p = reference.p
+    A, B = _state_matrices(reference, velocity)
+    C = np.zeros((len(OUTPUTS) + 3, 13))
+    D = np.zeros((len(OUTPUTS) + 3, 9))
+    C[:10, :10] = np.eye(10)
+    C[len(OUTPUTS):, 10:] = np.eye(3)
+    C[10:15], D[10:15] = A[5:10], B[5:10]
     head = {
         # G2 plus the head point (head axes): z adds fore-aft, x subtracts vertically.
         "head_ax": [(0, 1.0), (2, p["nz"]), (3, p["hz"] + head_point.get("head_point_z", 0.0))],
@@ -170,7 +202,11 @@ def _output_matrices(reference, head_point: dict | None = None):
     ):
         r = OUTPUTS.index(name)
         C[r, a], C[r, a + 5] = p[k], p[c]
-        D[r, a], D[r, a + 3], D[r, a + 6] = -p[k], -p[c], -1.0
+        D[r, a + 3], D[r, a + 6] = -p[c], -1.0
+        if velocity:
+            C[r, 10 + a] = -p[k]
+        else:
+            D[r, a] = -p[k]
     return C, D
 
 
@@ -181,15 +217,22 @@ def _jacobian(fmu, unknowns, knowns):
     return J
 
 
-# The head output point at G2 (default) and off it (the calibrated preset moves it ~7 cm).
+# The head output point at G2 (default) and off it (the calibrated preset moves it ~7 cm), and
+# the seat_input = velocity mode (issue 14).
 HEAD_POINTS = [{}, {"head_point_x": 0.08, "head_point_z": -0.05}]
+ME_CASES = HEAD_POINTS + [{"seat_input": VELOCITY_MODE, "head_point_x": 0.08}]
 
 
-@pytest.fixture(params=HEAD_POINTS, ids=["head-at-G2", "head-point-offset"])
+def test_the_states_are_the_body_and_the_integrated_seat(plant_md):
+    names = [d.variable.derivative.name for d in plant_md.derivatives]
+    assert names == ME_STATES, names
+
+
+@pytest.fixture(params=ME_CASES, ids=["head-at-G2", "head-point-offset", "velocity-mode"])
 def me_plant(request, plant_dir, plant_md):
     me = _ME(plant_dir, plant_md, request.param)
     rng = np.random.default_rng(3)
-    me.set_states(rng.standard_normal(10) * 1e-2)
+    me.set_states(rng.standard_normal(me.nx) * 1e-2)
     me.fmu.setReal(me.in_vr, list(rng.standard_normal(9) * 1e-2))
     yield me
     me.close()
@@ -197,14 +240,17 @@ def me_plant(request, plant_dir, plant_md):
 
 def test_directional_derivatives_equal_the_reference_matrices(me_plant, plant_md, reference):
     md, vr = plant_md, me_plant.vr
-    states = [vr[s] for s in STATES]
+    states = [vr[s] for s in ME_STATES]
     inputs = [vr[n] for n in INPUTS]
     ders = [d.variable.valueReference for d in md.derivatives]
-    outs = [vr[n] for n in OUTPUTS]
-    C, D = _output_matrices(reference, me_plant.parameters)
+    outs = [vr[n] for n in OUTPUTS + INTEGRATED]
+    head_point = {k: v for k, v in me_plant.parameters.items() if k.startswith("head_point")}
+    velocity = me_plant.parameters.get("seat_input") == VELOCITY_MODE
+    A13, B13 = _state_matrices(reference, velocity)
+    C, D = _output_matrices(reference, head_point, velocity)
     checks = {
-        "A": (_jacobian(me_plant.fmu, ders, states), reference.A),
-        "B": (_jacobian(me_plant.fmu, ders, inputs), reference.B),
+        "A": (_jacobian(me_plant.fmu, ders, states), A13),
+        "B": (_jacobian(me_plant.fmu, ders, inputs), B13),
         "C": (_jacobian(me_plant.fmu, outs, states), C),
         "D": (_jacobian(me_plant.fmu, outs, inputs), D),
     }
@@ -217,32 +263,33 @@ def test_directional_derivatives_follow_model_structure_and_finite_differences(m
     """Every (unknown, known) pair: a declared dependency equals a central difference through
     the FMU to 1e-6 (relative to the row's scale); an undeclared one is exactly zero."""
     md, fmu, vr = plant_md, me_plant.fmu, me_plant.vr
-    states = [vr[s] for s in STATES]
+    nx = me_plant.nx
+    states = [vr[s] for s in ME_STATES]
     knowns = states + me_plant.in_vr
     x0 = me_plant.states()
     u0 = np.array(fmu.getReal(me_plant.in_vr))
+    out_names = [u.variable.name for u in md.outputs]
 
     def evaluate(dx, du):
         me_plant.set_states(x0 + dx)
         fmu.setReal(me_plant.in_vr, list(u0 + du))
-        return me_plant.derivatives(), np.array(fmu.getReal([vr[n] for n in OUTPUTS]))
+        return me_plant.derivatives(), np.array(fmu.getReal([vr[n] for n in out_names]))
 
     der_vrs = [d.variable.valueReference for d in md.derivatives]
-    out_names = list(OUTPUTS)
     e = 1e-6
     # Central differences of every derivative and output along every known, once.
-    fd_der = np.zeros((10, len(knowns)))
+    fd_der = np.zeros((nx, len(knowns)))
     fd_out = np.zeros((len(out_names), len(knowns)))
     for j in range(len(knowns)):
-        dx, du = np.zeros(10), np.zeros(9)
-        if j < 10:
+        dx, du = np.zeros(nx), np.zeros(9)
+        if j < nx:
             dx[j] = e
         else:
-            du[j - 10] = e
+            du[j - nx] = e
         (dp, yp), (dm, ym) = evaluate(dx, du), evaluate(-dx, -du)
         fd_der[:, j] = (dp - dm) / (2 * e)
         fd_out[:, j] = (yp - ym) / (2 * e)
-    evaluate(np.zeros(10), np.zeros(9))
+    evaluate(np.zeros(nx), np.zeros(9))
     rows = [(u, fd_der[der_vrs.index(u.variable.valueReference)]) for u in md.derivatives]
     rows += [(u, fd_out[out_names.index(u.variable.name)]) for u in md.outputs]
     pairs = 0

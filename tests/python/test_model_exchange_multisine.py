@@ -73,7 +73,7 @@ def test_fmpy_cvode_multisine_equals_the_exact_response(plant_dir, plant_md, ref
     vr = {v.name: v.valueReference for v in md.modelVariables}
     in_vr = [vr[n] for n in INPUTS]
     nx = len(md.derivatives)
-    assert nx == 10
+    assert nx == 13  # the body's ten and the three integrated seat displacements (issue 14)
     phasors = _phasors()
 
     fmu = FMU2Model(guid=md.guid, unzipDirectory=plant_dir,

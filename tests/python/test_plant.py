@@ -41,6 +41,9 @@ from conftest import (
 
 IDX = {n: i for i, n in enumerate(OUTPUTS)}
 STATE_COLS = [IDX[n] for n in STATES]
+# seat_input = velocity (issue 14): the plant integrates the seat velocities into these outputs
+SEAT_INTEGRATED = ["seat_x_integrated", "seat_z_integrated", "seat_pitch_integrated"]
+VELOCITY_MODE = {"seat_input": 2}
 QDD_COLS = [IDX[n] for n in QDD]
 HEAD_COLS = [IDX[n] for n in HEAD]
 LOAD_COLS = [IDX[n] for n in LOADS]
@@ -101,7 +104,8 @@ def test_model_description_capabilities(plant_md):
     assert me is not None, "no <ModelExchange> element"
     assert me.modelIdentifier == PLANT_ID, "one binary serves both interfaces"
     assert me.providesDirectionalDerivative is True and cs.providesDirectionalDerivative is True
-    assert [d.variable.derivative.name for d in md.derivatives] == STATES
+    # the body's ten states, then the three integrated seat displacements (issue 14)
+    assert [d.variable.derivative.name for d in md.derivatives] == STATES + SEAT_INTEGRATED
     assert cs.canHandleVariableCommunicationStepSize is True
     assert cs.canGetAndSetFMUstate is True
     assert cs.canSerializeFMUstate is True
@@ -268,15 +272,18 @@ def test_output_dependencies(plant_md, reference):
         numeric = {INPUTS[j] for j in range(len(INPUTS)) if abs(row[j]) > 1e-12 * scale}
         assert deps[n] is not None, f"{n}: dependencies attribute missing (means 'all')"
         assert numeric <= inputs_of[n], f"{n} depends directly on {sorted(numeric - deps[n])} too"
-        assert deps[n] <= set(INPUTS) | set(STATES), f"{n}: dependencies {deps[n]} beyond inputs and states"
+        assert deps[n] <= set(INPUTS) | set(STATES) | set(SEAT_INTEGRATED), f"{n}: dependencies {deps[n]} beyond inputs and states"
     exact = {
         "seat_Fx": {"seat_x", "seat_vx", "Fx"},
         "seat_Fz": {"seat_z", "seat_vz", "Fz"},
         "seat_My": {"seat_pitch", "seat_pitch_rate", "My"},
     }
+    # the seat displacement the body sees: the input (displacement_and_velocity) or the
+    # integrated state (seat_input = velocity, issue 14): both are declared
+    integrated = ["seat_x_integrated", "seat_z_integrated", "seat_pitch_integrated"]
     for axis, (n, want) in enumerate(exact.items()):
         assert inputs_of[n] == want, f"{n}: input dependencies {inputs_of[n]}, want {want}"
-        states = {Q[axis], Q[axis] + "_dot"}
+        states = {Q[axis], Q[axis] + "_dot", integrated[axis]}
         assert deps[n] - want == states, f"{n}: state dependencies {deps[n] - want}, want {states}"
 
 
@@ -569,6 +576,40 @@ def test_deserialize_into_fresh_instance_bit_identical(make_plant, state_inputs,
     assert_bit_identical(cont[0], again[0], "deserialized: outputs after set")
     assert_bit_identical(cont[1], again[1], "deserialized: outputs after step")
     q.fmu.freeFMUstate(s)
+
+
+def test_velocity_mode_state_and_serialization_carry_the_integrated_seat(make_plant, state_inputs):
+    """seat_input = velocity: the integrated displacements start at 0 right after
+    initialization, follow the held velocities exactly (sum of h v), and an FMU state saved at
+    1 s and deserialized into a fresh default instance (the state carries the parameters)
+    continues bit-identically, integrated outputs included."""
+    V = state_inputs
+    p = make_plant("velocity").start(VELOCITY_MODE)
+    assert list(p.get(SEAT_INTEGRATED)) == [0.0, 0.0, 0.0]
+    names = OUTPUTS + SEAT_INTEGRATED
+    for k in range(N_HALF):
+        p.set(INPUTS, V[k])
+        p.step(k * H_STATE, H_STATE)
+    want = np.sum(V[:N_HALF, 3:6] * H_STATE, axis=0)
+    assert np.allclose(p.get(SEAT_INTEGRATED), want, rtol=1e-12, atol=0)
+    s = p.fmu.getFMUstate()
+    data = p.fmu.serializeFMUstate(s)
+    p.fmu.freeFMUstate(s)
+
+    def tail(inst):
+        out = np.empty((len(V) - N_HALF, len(names)))
+        for k in range(N_HALF, len(V)):
+            inst.set(INPUTS, V[k])
+            inst.step(k * H_STATE, H_STATE)
+            out[k - N_HALF] = inst.get(names)
+        return out
+
+    first = tail(p)
+    q = make_plant("fresh").start()
+    s = q.fmu.deSerializeFMUstate(data)
+    q.fmu.setFMUstate(s)
+    q.fmu.freeFMUstate(s)
+    assert_bit_identical(first, tail(q), "velocity mode: deserialized run vs original")
 
 
 def _corruptions(data: bytes) -> dict[str, bytes]:

@@ -29,6 +29,8 @@ pub type Mat10 = SMatrix<f64, N_STATES, N_STATES>;
 pub type Mat5x3 = SMatrix<f64, N_DOF, 3>;
 /// The state matrix of the plant input vector, 10x9.
 pub type Mat10x9 = SMatrix<f64, N_STATES, N_INPUTS>;
+/// A 10x3 matrix from the three seat displacements (or rates) to the states.
+pub type Mat10x3 = SMatrix<f64, N_STATES, 3>;
 
 /// `out = a x + b v` for `a` (R x C1) and `b` (R x C2) stored column-major with leading
 /// dimension `LD` (element (i, j) at `j * LD + i`; pass a slice starting at the first row to

@@ -462,6 +462,24 @@ impl Params {
         self.m1 + self.m2 + self.m3
     }
 
+    /// The mass the seat supports, kg: all of the model's masses, m1 + m2 + m3 (SPEC section
+    /// 2: the vertical seat spring carries the preload m_t g; there is no backrest and no
+    /// footrest, so nothing else carries any of the body). The same as [`Params::total_mass`].
+    pub fn seated_mass(&self) -> f64 {
+        self.total_mass()
+    }
+
+    /// The static load of the body on the seat at O at equilibrium, [Fx, Fz, My] in the
+    /// plant's convention (X forward, Z up, pitch about +Y positive for a forward lean): the
+    /// preloads of SPEC section 2 as the body applies them to the seat,
+    /// `[0, -m_t g, g (m1 d1x + m2 (nx + hx) + m3 vx)]` (N, N, N m): the weight pushes the seat
+    /// down (-Z) and, acting forward of P1, tips it forward (+My). Add these to the plant's
+    /// dynamic seat loads (`seat_Fx`, `seat_Fz`, `seat_My`) for the absolute load.
+    pub fn static_seat_loads(&self) -> [f64; 3] {
+        let moment = self.m1 * self.d1x + self.m2 * (self.nx + self.hx) + self.m3 * self.vx;
+        [0.0, -self.seated_mass() * self.g, self.g * moment]
+    }
+
     /// First moment Sx = m1 d1z + m2 nz + m3 vz (kg m) (couples x1 with theta1).
     pub fn first_moment_x(&self) -> f64 {
         self.m1 * self.d1z + self.m2 * self.nz + self.m3 * self.vz

@@ -153,15 +153,72 @@ impl Drop for Core {
     }
 }
 
+/// Number of seat displacements the simulator integrates (xs, zs, thetas).
+pub const N_SEAT_DISPLACEMENTS: usize = 3;
+
+/// Names and descriptions of the [`SeatInput`] items, in item order (item i is value i + 1 of
+/// the plant FMU's `seat_input` Enumeration).
+pub const SEAT_INPUT_ITEMS: &[(&str, &str)] = &[
+    (
+        "displacement_and_velocity",
+        "The seat displacements and velocities are inputs (seat_x .. seat_pitch_rate)",
+    ),
+    (
+        "velocity",
+        "Only the seat velocities are inputs (seat_vx, seat_vz, seat_pitch_rate); the plant \
+         integrates the displacements exactly for velocities held over each step",
+    ),
+];
+
+/// Where the body's seat displacements come from.
+///
+/// In both modes the simulator integrates the seat velocities it is given into the seat
+/// displacements `seat` (`seat' = [xs', zs', thetas']`, exact for velocities held over the
+/// step: the displacement ramps linearly within the step). Only in [`SeatInput::Velocity`]
+/// does the body see them.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SeatInput {
+    /// The input vector's seat displacements drive the body (the plant's original
+    /// behaviour; bit-identical to it).
+    #[default]
+    DisplacementAndVelocity,
+    /// The integrated seat displacements drive the body; the input vector's seat
+    /// displacements are ignored. Per step of length h with the velocity r held, the seat is
+    /// at p + r t for t in [0, h] (p its integrated displacement at the start of the step),
+    /// and the body's state is advanced exactly for that piecewise-linear seat motion
+    /// (`ad x + bd [p; r; u] + ramp r`, see [`crate::Zoh::ramp`]).
+    Velocity,
+}
+
+impl SeatInput {
+    /// The mode of Enumeration item `value` (1-based, [`SEAT_INPUT_ITEMS`]).
+    pub fn from_item(value: f64) -> Result<SeatInput, String> {
+        match value {
+            1.0 => Ok(SeatInput::DisplacementAndVelocity),
+            2.0 => Ok(SeatInput::Velocity),
+            v => Err(format!(
+                "seat_input = {v} is not an item of SeatInput (1 = displacement_and_velocity, \
+                 2 = velocity)"
+            )),
+        }
+    }
+}
+
 /// The plant simulator the FMU wraps: the state x (perturbation from static equilibrium,
-/// x = [q; q']), a small cache of discretisations per step size, and the model data shared
-/// with every simulator of a bit-identical model (immutable, so sharing changes no result:
-/// each simulator's state and cache are its own).
+/// x = [q; q']), the integrated seat displacements, a small cache of discretisations per step
+/// size, and the model data shared with every simulator of a bit-identical model (immutable,
+/// so sharing changes no result: each simulator's state and cache are its own).
 #[derive(Clone, Debug)]
 #[repr(C)]
 pub struct PlantSimulator {
     /// The state x = [x1, z1, theta1, theta2, s3, and their rates], from static equilibrium.
     pub x: Vec10,
+    /// The integrated seat displacements [xs, zs, thetas] (the integral of the seat
+    /// velocities given to the steps, from 0 at equilibrium); they drive the body only in
+    /// [`SeatInput::Velocity`].
+    pub seat: [f64; N_SEAT_DISPLACEMENTS],
+    /// Where the body's seat displacements come from.
+    seat_input: SeatInput,
     /// Discretisations of (model.a, model.b) per step size, in front of the shared store.
     cache: ZohCache,
     /// The model and what the step reads of it, shared.
@@ -169,13 +226,58 @@ pub struct PlantSimulator {
 }
 
 impl PlantSimulator {
-    /// A simulator at static equilibrium (x = 0).
+    /// A simulator at static equilibrium (x = 0) taking the seat displacements as inputs
+    /// ([`SeatInput::DisplacementAndVelocity`]).
     pub fn new(model: LinearModel) -> Self {
+        Self::with_seat_input(model, SeatInput::DisplacementAndVelocity)
+    }
+
+    /// A simulator at static equilibrium (x = 0, seat displacements 0) in the given mode.
+    pub fn with_seat_input(model: LinearModel, seat_input: SeatInput) -> Self {
         let core = Core::shared(model);
         PlantSimulator {
             cache: ZohCache::with_store(Arc::clone(&core.zohs)),
             core,
             x: Vec10::zeros(),
+            seat: [0.0; N_SEAT_DISPLACEMENTS],
+            seat_input,
+        }
+    }
+
+    /// Where the body's seat displacements come from.
+    #[inline]
+    pub fn seat_input(&self) -> SeatInput {
+        self.seat_input
+    }
+
+    /// The input vector the body sees for the given one: `v` itself, or in
+    /// [`SeatInput::Velocity`] `v` with its seat displacements replaced by the integrated ones.
+    #[inline(always)]
+    pub fn effective_input(&self, v: &InputVec) -> InputVec {
+        let mut effective = *v;
+        if self.seat_input == SeatInput::Velocity {
+            effective.as_mut_slice()[..N_SEAT_DISPLACEMENTS].copy_from_slice(&self.seat);
+        }
+        effective
+    }
+
+    /// The state, integrated seat displacements and effective input after a step of `h`
+    /// with `v` held (not stored).
+    #[inline(always)]
+    fn advance(&mut self, v: &InputVec, h: f64) -> (Vec10, [f64; N_SEAT_DISPLACEMENTS], InputVec) {
+        let mut seat = self.seat;
+        for (i, s) in seat.iter_mut().enumerate() {
+            *s += h * v[N_SEAT_DISPLACEMENTS + i];
+        }
+        match self.seat_input {
+            SeatInput::DisplacementAndVelocity => (self.cache.get(h).step(&self.x, v), seat, *v),
+            SeatInput::Velocity => {
+                let start = self.effective_input(v);
+                let x = self.cache.get(h).step_ramped(&self.x, &start);
+                let mut end = start;
+                end.as_mut_slice()[..N_SEAT_DISPLACEMENTS].copy_from_slice(&seat);
+                (x, seat, end)
+            }
         }
     }
 
@@ -185,13 +287,15 @@ impl PlantSimulator {
     }
 
     /// Advances the state by `h` seconds with the input `v` = [xs, zs, thetas, xs', zs',
-    /// thetas', Fx, Fz, My] held constant (exact zero-order hold). No heap allocation; the
-    /// discretisation for a new `h` is computed once and cached. A non-finite `h` makes the
-    /// state NaN: the caller checks its arguments.
+    /// thetas', Fx, Fz, My] held constant (exact zero-order hold; in [`SeatInput::Velocity`]
+    /// the seat displacements of `v` are replaced by the integrated ones, which ramp over the
+    /// step). No heap allocation; the discretisation for a new `h` is computed once and
+    /// cached. A non-finite `h` makes the state NaN: the caller checks its arguments.
     #[inline]
     pub fn step(&mut self, v: &InputVec, h: f64) {
-        let zoh = self.cache.get(h);
-        self.x = zoh.step(&self.x, v);
+        let (x, seat, _) = self.advance(v, h);
+        self.x = x;
+        self.seat = seat;
     }
 
     /// [`PlantSimulator::step`] and then [`PlantSimulator::accelerations`] at the new state,
@@ -200,14 +304,15 @@ impl PlantSimulator {
     /// Always inlined, so that a caller compiled for wider vector registers vectorises it so.
     #[inline(always)]
     pub fn step_checked(&mut self, v: &InputVec, h: f64) -> Option<Vec5> {
-        let x = self.cache.get(h).step(&self.x, v);
-        // x * 0 is 0 for a finite x and NaN otherwise: one vectorised test for all ten.
-        let probe = x.iter().fold(0.0, |acc, s| acc + s * 0.0);
+        let (x, seat, end) = self.advance(v, h);
+        // x * 0 is 0 for a finite x and NaN otherwise: one vectorised test for all thirteen.
+        let probe = x.iter().chain(&seat).fold(0.0, |acc, s| acc + s * 0.0);
         if probe != 0.0 {
             return None;
         }
         self.x = x;
-        Some(self.core.acc.accelerations(&x, v))
+        self.seat = seat;
+        Some(self.core.acc.accelerations(&x, &end))
     }
 
     /// The linear model being simulated.
@@ -227,15 +332,19 @@ impl PlantSimulator {
         self.x = x;
     }
 
-    /// Returns to static equilibrium (x = 0).
+    /// Returns to static equilibrium (x = 0, integrated seat displacements 0).
     pub fn reset(&mut self) {
         self.x = Vec10::zeros();
+        self.seat = [0.0; N_SEAT_DISPLACEMENTS];
     }
 
-    /// Generalised accelerations q'' at the current state for input `v`.
+    /// Generalised accelerations q'' at the current state for input `v` (in
+    /// [`SeatInput::Velocity`] with the integrated seat displacements).
     #[inline]
     pub fn accelerations(&self, v: &InputVec) -> Vec5 {
-        self.core.acc.accelerations(&self.x, v)
+        self.core
+            .acc
+            .accelerations(&self.x, &self.effective_input(v))
     }
 
     /// [`LinearModel::head_acceleration`] of the model (bit-identical), from the step path's
@@ -246,10 +355,11 @@ impl PlantSimulator {
     }
 
     /// [`LinearModel::seat_loads`] of the model at the current state (bit-identical), from
-    /// the step path's compact copy of its parameters.
+    /// the step path's compact copy of its parameters (in [`SeatInput::Velocity`] with the
+    /// integrated seat displacements).
     #[inline]
     pub fn seat_loads(&self, v: &InputVec) -> [f64; 3] {
-        self.core.acc.seat_loads(&self.x, v)
+        self.core.acc.seat_loads(&self.x, &self.effective_input(v))
     }
 
     /// Number of step sizes whose discretisation is cached.

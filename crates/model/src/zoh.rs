@@ -5,10 +5,17 @@ use std::sync::{Arc, Mutex, PoisonError};
 
 use nalgebra::SMatrix;
 
-use crate::linear::{mat_vec_sum, InputVec, Mat10, Mat10x9, Vec10, N_INPUTS, N_STATES};
+use crate::linear::{mat_vec_sum, InputVec, Mat10, Mat10x3, Mat10x9, Vec10, N_INPUTS, N_STATES};
 
 /// Size of the augmented matrix [[A, B], [0, 0]] whose exponential gives Ad and Bd.
 const N_AUGMENTED: usize = N_STATES + N_INPUTS;
+
+/// Number of seat displacements (xs, zs, thetas): the first three columns of B.
+const N_SEAT_POSITIONS: usize = 3;
+
+/// Size of the augmented matrix [[A, Bp, 0], [0, 0, I], [0, 0, 0]] whose exponential gives
+/// the ramp response [`Zoh::ramp`] (Bp: the seat-displacement columns of B).
+const N_RAMP_AUGMENTED: usize = N_STATES + 2 * N_SEAT_POSITIONS;
 
 /// Exact zero-order-hold discretisation over one step h: `x(t+h) = ad x(t) + bd v`, exact for
 /// `x' = A x + B v` with v held constant over the step.
@@ -22,6 +29,12 @@ pub struct Zoh {
     pub ad: Mat10,
     /// Input matrix Bd = (integral over [0, h] of exp(A t) dt) B.
     pub bd: Mat10x9,
+    /// Response to seat displacements that ramp over the step: the integral over [0, h] of
+    /// exp(A (h - t)) Bp t dt, Bp the seat-displacement columns of B. With the seat at `p`
+    /// at the start of the step and moving at the held velocity `r` (p(t) = p + r t),
+    /// `ad x + bd [p; r; u] + ramp r` is the exact state at the end of the step (the plant's
+    /// velocity mode, [`crate::SeatInput::Velocity`]).
+    pub ramp: Mat10x3,
     /// The step size (s) this discretisation is for.
     pub h: f64,
 }
@@ -33,6 +46,7 @@ impl fmt::Debug for Zoh {
             .field("h", &self.h)
             .field("ad", &self.ad)
             .field("bd", &self.bd)
+            .field("ramp", &self.ramp)
             .finish()
     }
 }
@@ -42,13 +56,15 @@ impl Zoh {
     /// augmented matrix [[a, b], [0, 0]] h = [[ad, bd], [0, I]].
     ///
     /// `h` should be finite; a non-finite `h` gives NaN matrices (no panic). `h = 0` gives
-    /// the identity step. No heap allocation.
+    /// the identity step. No heap allocation. [`Zoh::ramp`] comes from a second, separate
+    /// exponential (16x16), so `ad` and `bd` are those of the 19x19 one alone.
     pub fn new(a: &Mat10, b: &Mat10x9, h: f64) -> Zoh {
         if !h.is_finite() {
             return Zoh {
                 h,
                 ad: Mat10::from_element(f64::NAN),
                 bd: Mat10x9::from_element(f64::NAN),
+                ramp: Mat10x3::from_element(f64::NAN),
             };
         }
         let mut augmented = SMatrix::<f64, N_AUGMENTED, N_AUGMENTED>::zeros();
@@ -59,6 +75,19 @@ impl Zoh {
             .fixed_view_mut::<N_STATES, N_INPUTS>(0, N_STATES)
             .copy_from(&(b * h));
         let exponential = augmented.exp();
+        // [[A, Bp, 0], [0, 0, I], [0, 0, 0]] h: its exponential's top-right block is the
+        // integral over [0, h] of exp(A s) Bp (h - s) ds.
+        let mut ramp_augmented = SMatrix::<f64, N_RAMP_AUGMENTED, N_RAMP_AUGMENTED>::zeros();
+        ramp_augmented
+            .fixed_view_mut::<N_STATES, N_STATES>(0, 0)
+            .copy_from(&(a * h));
+        ramp_augmented
+            .fixed_view_mut::<N_STATES, N_SEAT_POSITIONS>(0, N_STATES)
+            .copy_from(&(b.fixed_view::<N_STATES, N_SEAT_POSITIONS>(0, 0) * h));
+        for i in 0..N_SEAT_POSITIONS {
+            ramp_augmented[(N_STATES + i, N_STATES + N_SEAT_POSITIONS + i)] = h;
+        }
+        let ramp_exponential = ramp_augmented.exp();
         Zoh {
             h,
             ad: exponential
@@ -66,6 +95,9 @@ impl Zoh {
                 .into_owned(),
             bd: exponential
                 .fixed_view::<N_STATES, N_INPUTS>(0, N_STATES)
+                .into_owned(),
+            ramp: ramp_exponential
+                .fixed_view::<N_STATES, N_SEAT_POSITIONS>(0, N_STATES + N_SEAT_POSITIONS)
                 .into_owned(),
         }
     }
@@ -85,6 +117,26 @@ impl Zoh {
             v.as_slice(),
             out.as_mut_slice(),
         );
+        out
+    }
+
+    /// One step of the velocity mode: `ad x + bd v + ramp r`, `v` the input vector whose
+    /// seat displacements are those at the start of the step and `r` = v[3..6] the held seat
+    /// velocities (see [`Zoh::ramp`]).
+    #[inline(always)]
+    pub fn step_ramped(&self, x: &Vec10, v: &InputVec) -> Vec10 {
+        let mut out = self.step(x, v);
+        let ramp = self.ramp.as_slice();
+        for j in 0..N_SEAT_POSITIONS {
+            let r = v[N_SEAT_POSITIONS + j];
+            for (o, c) in out
+                .as_mut_slice()
+                .iter_mut()
+                .zip(&ramp[j * N_STATES..(j + 1) * N_STATES])
+            {
+                *o += c * r;
+            }
+        }
         out
     }
 }
@@ -129,6 +181,7 @@ impl SharedZohs {
                 h: 0.0,
                 ad: Mat10::identity(),
                 bd: Mat10x9::zeros(),
+                ramp: Mat10x3::zeros(),
             }),
         }
     }
@@ -334,5 +387,42 @@ mod tests {
         assert_eq!(zoh.ad.as_slice().as_ptr() as usize % 16, 0);
         assert_eq!(zoh.bd.as_slice().as_ptr() as usize % 16, 0);
         assert!(format!("{zoh:?}").starts_with("Zoh { h: 0.001, ad: "));
+    }
+
+    /// The ramp block against its definition: the integral of exp(A (h - t)) Bp t over the
+    /// step by composite Gauss-Legendre quadrature of the exponential (independent of the
+    /// augmented-matrix construction), and the first-order behaviour ramp ~ Bp h^2 / 2.
+    #[test]
+    fn ramp_is_the_integral_of_the_ramp_response() {
+        let model = LinearModel::new(&Params::DEFAULT).expect("valid");
+        let h = 2e-3;
+        let zoh = Zoh::new(&model.a, &model.b, h);
+        let bp = model.b.fixed_view::<N_STATES, 3>(0, 0).into_owned();
+        // 5-point Gauss-Legendre on 16 panels.
+        let nodes = [
+            (0.0, 128.0 / 225.0),
+            (-0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+            (0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
+            (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
+            (0.906_179_845_938_664, 0.236_926_885_056_189_1),
+        ];
+        let panels = 16;
+        let width = h / panels as f64;
+        let mut integral = Mat10x3::zeros();
+        for p in 0..panels {
+            let mid = (p as f64 + 0.5) * width;
+            for (xi, w) in nodes {
+                let t = mid + 0.5 * width * xi;
+                integral += (model.a * (h - t)).exp() * bp * (t * w * 0.5 * width);
+            }
+        }
+        let scale = integral.amax();
+        assert!(
+            (zoh.ramp - integral).amax() <= 1e-12 * scale,
+            "{}",
+            (zoh.ramp - integral).amax()
+        );
+        let leading = bp * (h * h / 2.0);
+        assert!((zoh.ramp - leading).amax() <= 0.1 * leading.amax());
     }
 }

@@ -37,3 +37,24 @@ fn stepping_allocates_nothing_once_a_step_size_was_seen() {
     assert_eq!(allocations() - before, 0, "the step path allocated");
     assert!(simulator.state().iter().all(|x| x.is_finite()));
 }
+
+#[test]
+fn velocity_mode_stepping_allocates_nothing_once_a_step_size_was_seen() {
+    use seatvib_model::SeatInput;
+    let model = LinearModel::new(&Params::DEFAULT).expect("valid");
+    let mut simulator = Box::new(PlantSimulator::with_seat_input(model, SeatInput::Velocity));
+    let v = InputVec::from_column_slice(&[0.0, 0.0, 0.0, 1e-2, -2e-2, 3e-2, 1.0, 2.0, 3.0]);
+    simulator.step(&v, 1e-3);
+    let before = allocations();
+    for _ in 0..100 {
+        simulator.step_checked(&v, 1e-3).expect("finite");
+        let _ = simulator.accelerations(&v);
+        let _ = simulator.seat_loads(&v);
+    }
+    assert_eq!(
+        allocations() - before,
+        0,
+        "the velocity-mode step path allocated"
+    );
+    assert!(simulator.seat.iter().all(|s| s.is_finite() && *s != 0.0));
+}
