@@ -140,7 +140,42 @@ pub struct PlantVars {
     /// The first of their three derivatives (locals equal to the seat velocity inputs; the
     /// state derivatives in ME).
     integrated_rates: usize,
+    /// Calculated parameters `seated_mass`, `static_seat_Fz`, `static_seat_My` (a block).
+    seated_mass: usize,
+    /// Boolean parameter `seat_load_includes_static`.
+    includes_static: usize,
+    /// The first of the three outputs `seat_load_on_vehicle_*` (a block).
+    vehicle_loads: usize,
 }
+
+/// The occupant's load on the seat in a vehicle frame with z down (x forward, y right, z
+/// down; pitch positive nose-up): (name, unit, sign relative to the plant's seat load,
+/// description).
+const VEHICLE_LOADS: [(&str, &str, f64, &str); 3] = [
+    (
+        "seat_load_on_vehicle_x",
+        "N",
+        1.0,
+        "Fore-and-aft force the occupant applies to the seat structure, in the vehicle's \
+         frame (x forward, y right, z down): +seat_Fx (forward +), plus the static part (0)",
+    ),
+    (
+        "seat_load_on_vehicle_z_down",
+        "N",
+        -1.0,
+        "Vertical force the occupant applies to the seat structure, in the vehicle's frame \
+         (positive down): -seat_Fz, plus seated_mass g when seat_load_includes_static; wire \
+         to a vehicle force input that is positive down (e.g. a power-bond chassis)",
+    ),
+    (
+        "seat_load_on_vehicle_My_nose_up",
+        "N.m",
+        -1.0,
+        "Pitch moment the occupant applies to the seat structure about the vehicle's +y axis \
+         (right) in the vehicle's frame (z down; positive nose-up): -seat_My, minus \
+         static_seat_My when seat_load_includes_static",
+    ),
+];
 
 /// Number of outputs (one block of value references, see [`PlantVars`]).
 const N_OUTPUTS: usize = 20;
@@ -151,6 +186,9 @@ pub struct Plant {
     sim: PlantSimulator,
     /// Where on the head `head_ax`, `head_az` are taken (default: the centre G2).
     head_point: HeadPoint,
+    /// The static seat loads [Fx, Fz, My] added to `seat_load_on_vehicle_*` (the model's
+    /// [`Params::static_seat_loads`] when `seat_load_includes_static`, else zeros).
+    static_loads: [f64; 3],
 }
 
 fn rate_unit(unit: &str) -> &'static str {
@@ -197,6 +235,9 @@ impl Plant {
             .copy_from_slice(&self.sim.seat);
         values[vars.integrated_rates..vars.integrated_rates + N_SEAT_DISPLACEMENTS]
             .copy_from_slice(&v.as_slice()[3..6]);
+        for (i, (_, _, sign, _)) in VEHICLE_LOADS.iter().enumerate() {
+            values[vars.vehicle_loads + i] = sign * (loads[i] + self.static_loads[i]);
+        }
     }
 }
 
@@ -301,7 +342,17 @@ impl Model for Plant {
             }
             Unknown::Output(vr) => match integrated(vr) {
                 Some(i) => return (known == Known::State(10 + i)).then_some(1.0),
-                None => vr.checked_sub(vars.outputs).filter(|&o| o < N_OUTPUTS)?,
+                None => match vr.checked_sub(vars.vehicle_loads).filter(|&o| o < 3) {
+                    // seat_load_on_vehicle_*: sign times the seat load (the static part is
+                    // constant).
+                    Some(o) => {
+                        let seat_load = Unknown::Output(vars.outputs + 17 + o);
+                        return self
+                            .partial(vars, seat_load, known)
+                            .map(|d| VEHICLE_LOADS[o].2 * d);
+                    }
+                    None => vr.checked_sub(vars.outputs).filter(|&o| o < N_OUTPUTS)?,
+                },
             },
         };
         match output {
@@ -481,6 +532,44 @@ impl Model for Plant {
             )
             .with_dependencies(&[inputs + INPUTS.iter().position(|i| i.0 == rate).expect("rate")])
         }));
+        let seated_mass = t.add(Var::calculated_parameter(
+            "seated_mass",
+            Some("kg"),
+            "Mass the seat supports: m1 + m2 + m3 (the whole model; no backrest or footrest \
+             carries any of it)",
+        ));
+        t.add(Var::calculated_parameter(
+            "static_seat_Fz",
+            Some("N"),
+            "Static vertical load of the body on the seat along +Z: -seated_mass g (the \
+             weight, pushing the seat down); seat_Fz is the dynamic part on top of it",
+        ));
+        t.add(Var::calculated_parameter(
+            "static_seat_My",
+            Some("N.m"),
+            "Static pitch moment of the body on the seat about O (+Y, forward lean +): g (m1 \
+             d1x + m2 (nx + hx) + m3 vx); seat_My is the dynamic part on top of it",
+        ));
+        let includes_static = t.add(
+            Var::parameter(
+                "seat_load_includes_static",
+                0.0,
+                None,
+                "seat_load_on_vehicle_* include the static load (the occupant's weight and its \
+                 moment: for a vehicle modelled about its equilibrium without the occupant); \
+                 false (default): dynamic part only, like seat_Fx, seat_Fz, seat_My",
+            )
+            .with_type(VarType::Boolean),
+        );
+        let vehicle_loads = t.add_all(VEHICLE_LOADS.iter().enumerate().map(
+            |(a, &(name, unit, _, description))| {
+                Var::output(name, Some(unit), description).with_dependencies(&[
+                    seat(a),
+                    seat(a + 3),
+                    seat(a + 6),
+                ])
+            },
+        ));
         PlantVars {
             params,
             inputs,
@@ -489,6 +578,9 @@ impl Model for Plant {
             seat_input,
             integrated,
             integrated_rates,
+            seated_mass,
+            includes_static,
+            vehicle_loads,
         }
     }
 
@@ -500,9 +592,18 @@ impl Model for Plant {
         let mut offsets = [0.0; 2];
         offsets.copy_from_slice(&values[vars.head_point..vars.head_point + 2]);
         let seat_input = SeatInput::from_item(values[vars.seat_input])?;
+        let static_loads = params.static_seat_loads();
+        values[vars.seated_mass] = params.seated_mass();
+        values[vars.seated_mass + 1] = static_loads[1];
+        values[vars.seated_mass + 2] = static_loads[2];
         let plant = Plant {
             sim: PlantSimulator::with_seat_input(model, seat_input),
             head_point: HeadPoint::from_array(&offsets)?,
+            static_loads: if values[vars.includes_static] != 0.0 {
+                static_loads
+            } else {
+                [0.0; 3]
+            },
         };
         let v = Self::input_vector(vars, values);
         plant.write_outputs(vars, values, &v);
@@ -697,6 +798,41 @@ mod tests {
         }
         assert_eq!(values, copy_values);
         assert!(copy.load_state(&bytes[..80]).is_err());
+    }
+
+    /// seat_load_on_vehicle_* are the seat loads with the z-down signs, plus the static load
+    /// when asked; the calculated parameters are the model's.
+    #[test]
+    fn vehicle_frame_loads_and_static_load() {
+        let (description, vars) = describe_with_vars::<Plant>();
+        for includes in [0.0, 1.0] {
+            let mut values = description.start_values();
+            values[vars.includes_static] = includes;
+            let mut plant = Plant::initialize(&vars, &mut values).expect("valid");
+            let m_t = Params::DEFAULT.m1 + Params::DEFAULT.m2 + Params::DEFAULT.m3;
+            assert_eq!(values[vars.seated_mass], m_t);
+            assert_eq!(values[vars.seated_mass + 1], -m_t * Params::DEFAULT.g);
+            assert!(
+                values[vars.seated_mass + 2] > 0.0,
+                "the weight acts forward of P1"
+            );
+            for k in 0..50 {
+                values[vars.inputs + 1] = 1e-3 * (k as f64 * 0.1).sin();
+                values[vars.inputs + 4] = 1e-2 * (k as f64 * 0.1).cos();
+                values[vars.inputs + 7] = 5.0;
+                plant
+                    .do_step(&vars, &mut values, k as f64 * 1e-3, 1e-3)
+                    .expect("step");
+            }
+            let seat = |a: usize| values[vars.outputs + 17 + a];
+            let vehicle = |a: usize| values[vars.vehicle_loads + a];
+            let static_z = includes * m_t * Params::DEFAULT.g;
+            let static_my = includes * values[vars.seated_mass + 2];
+            assert_eq!(vehicle(0), seat(0));
+            assert_eq!(vehicle(1), -(seat(1) - includes * m_t * Params::DEFAULT.g));
+            assert!((vehicle(1) - (-seat(1) + static_z)).abs() <= 1e-12 * static_z.max(1.0));
+            assert_eq!(vehicle(2), -(seat(2) + static_my));
+        }
     }
 
     #[test]

@@ -29,6 +29,10 @@ H = 1e-3
 # the three integrated seat displacements: ME states 10..12 (issue 14)
 INTEGRATED = ["seat_x_integrated", "seat_z_integrated", "seat_pitch_integrated"]
 ME_STATES = STATES + INTEGRATED
+# the occupant's load in a z-down vehicle frame and its sign against seat_Fx, seat_Fz, seat_My
+VEHICLE_LOADS = {"seat_load_on_vehicle_x": ("seat_Fx", 1.0),
+                 "seat_load_on_vehicle_z_down": ("seat_Fz", -1.0),
+                 "seat_load_on_vehicle_My_nose_up": ("seat_My", -1.0)}
 VELOCITY_MODE = 2  # seat_input = velocity
 
 
@@ -175,17 +179,18 @@ def _state_matrices(reference, velocity: bool):
 
 
 def _output_matrices(reference, head_point: dict | None = None, velocity: bool = False):
-    """C, D of the plant's outputs OUTPUTS + INTEGRATED over the ME states ME_STATES and
+    """C, D of the plant's outputs OUTPUTS + INTEGRATED + VEHICLE_LOADS over the ME states
+    ME_STATES and
     v = INPUTS, from SPEC's equations with the reference parameters (rows in that order);
     `head_point` holds head_point_x/z when the head output point is off G2; `velocity`: the
     seat_input = velocity mode (the seat displacement the body sees is the integrated state)."""
     head_point = head_point or {}
     p = reference.p
     A, B = _state_matrices(reference, velocity)
-    C = np.zeros((len(OUTPUTS) + 3, 13))
-    D = np.zeros((len(OUTPUTS) + 3, 9))
+    C = np.zeros((len(OUTPUTS) + 6, 13))
+    D = np.zeros((len(OUTPUTS) + 6, 9))
     C[:10, :10] = np.eye(10)
-    C[len(OUTPUTS):, 10:] = np.eye(3)
+    C[len(OUTPUTS):len(OUTPUTS) + 3, 10:] = np.eye(3)
     C[10:15], D[10:15] = A[5:10], B[5:10]
     head = {
         # G2 plus the head point (head axes): z adds fore-aft, x subtracts vertically.
@@ -207,6 +212,10 @@ def _output_matrices(reference, head_point: dict | None = None, velocity: bool =
             C[r, 10 + a] = -p[k]
         else:
             D[r, a] = -p[k]
+    for i, (seat_load, sign) in enumerate(VEHICLE_LOADS.values()):
+        r = OUTPUTS.index(seat_load)
+        C[len(OUTPUTS) + 3 + i] = sign * C[r]
+        D[len(OUTPUTS) + 3 + i] = sign * D[r]
     return C, D
 
 
@@ -243,7 +252,7 @@ def test_directional_derivatives_equal_the_reference_matrices(me_plant, plant_md
     states = [vr[s] for s in ME_STATES]
     inputs = [vr[n] for n in INPUTS]
     ders = [d.variable.valueReference for d in md.derivatives]
-    outs = [vr[n] for n in OUTPUTS + INTEGRATED]
+    outs = [vr[n] for n in OUTPUTS + INTEGRATED + list(VEHICLE_LOADS)]
     head_point = {k: v for k, v in me_plant.parameters.items() if k.startswith("head_point")}
     velocity = me_plant.parameters.get("seat_input") == VELOCITY_MODE
     A13, B13 = _state_matrices(reference, velocity)

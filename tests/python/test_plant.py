@@ -612,6 +612,33 @@ def test_velocity_mode_state_and_serialization_carry_the_integrated_seat(make_pl
     assert_bit_identical(first, tail(q), "velocity mode: deserialized run vs original")
 
 
+@pytest.mark.parametrize("includes_static", [False, True])
+def test_seated_mass_static_load_and_vehicle_frame_loads(make_plant, reference, includes_static):
+    """seated_mass, static_seat_Fz, static_seat_My from SPEC's formulas with the reference
+    parameters; seat_load_on_vehicle_* are the seat loads in a z-down frame (x and z
+    forces: +Fx, -Fz; moment nose-up: -My), plus the static load when asked."""
+    p = reference.p
+    m_t = p["m1"] + p["m2"] + p["m3"]
+    static_my = p["g"] * (p["m1"] * p["d1x"] + p["m2"] * (p["nx"] + p["hx"]) + p["m3"] * p["vx"])
+    inst = make_plant().start({"seat_load_includes_static": includes_static})
+    seated, static_fz, got_my = inst.get(["seated_mass", "static_seat_Fz", "static_seat_My"])
+    assert seated == pytest.approx(57.76264875, rel=1e-12)
+    assert seated == pytest.approx(m_t, rel=1e-14)
+    assert static_fz == pytest.approx(-m_t * p["g"], rel=1e-14)
+    assert got_my == pytest.approx(static_my, rel=1e-12)
+    V = make_inputs(1e-3, 0.2, seed=5)
+    vehicle = ["seat_load_on_vehicle_x", "seat_load_on_vehicle_z_down", "seat_load_on_vehicle_My_nose_up"]
+    add = np.array([0.0, m_t * p["g"], -static_my]) if includes_static else np.zeros(3)
+    for k, v in enumerate(V):
+        inst.set(INPUTS, v)
+        inst.step(k * 1e-3, 1e-3)
+        fx, fz, my = inst.get(LOADS)
+        got = inst.get(vehicle)
+        want = np.array([fx, -fz, -my]) + add
+        assert np.allclose(got, want, rtol=1e-14, atol=1e-12), (k, got, want)
+    assert abs(fz) > 1.0, "the loads are excited"
+
+
 def _corruptions(data: bytes) -> dict[str, bytes]:
     def flip(i):
         b = bytearray(data)

@@ -37,7 +37,7 @@ fn plant_step_allocates_nothing() {
         ],
     );
     let outputs = vrs_with(&table, Causality::Output);
-    assert_eq!(outputs.len(), 23);
+    assert_eq!(outputs.len(), 26);
     let mut plant = start();
     let h = 1e-3;
     let mut values = [0.0; 9];
