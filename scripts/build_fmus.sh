@@ -4,6 +4,10 @@
 #   scripts/build_fmus.sh            -> build/fmus/<ModelIdentifier>.fmu, one per FMU (shipped)
 #   scripts/build_fmus.sh --native   -> build/fmus-native/<ModelIdentifier>.fmu (comparison only)
 #
+# Also the test-only FMU tests/power-bond-vehicle (not shipped, not in fmus.txt) into
+# build/test-fmus/PowerBondVehicle.fmu (build/test-fmus-native/ with --native), packaged by its
+# own example (cargo run -p power-bond-vehicle --example package).
+#
 # The FMUs are those of modelDescription/fmus.txt (the one list), read through
 # `seatvib-fmu list --crates`.
 #
@@ -97,6 +101,19 @@ for entry in "${entries[@]}"; do
     "$fmu_tool" package "$id" --lib "$lib_dir/lib${crate//-/_}.so" --out "$out"
     fmu_files+=("$out/$id.fmu")
 done
+
+# The test-only vehicle: the same build (portable or native), packaged by its example.
+test_crate=power-bond-vehicle
+if [ "$mode" = portable ]; then
+    test_out="$root/build/test-fmus"
+    CARGO_ENCODED_RUSTFLAGS="$encoded" \
+        cargo zigbuild --quiet --release --target "$triple.$glibc" -p "$test_crate"
+else
+    test_out="$root/build/test-fmus-native"
+    cargo build --quiet --release -p "$test_crate"
+fi
+cargo run --quiet -p "$test_crate" --example package -- \
+    --lib "$lib_dir/lib${test_crate//-/_}.so" --out "$test_out"
 
 if [ "$mode" = native ]; then
     exit 0
