@@ -85,9 +85,9 @@ fn single_fmu(cfg: &Config, fmu: &Fmu, target: Target) -> Result<(), FmuError> {
     Ok(())
 }
 
-/// The plant's continuous states (5 degrees of freedom, their positions and rates; the FMU
-/// refuses another count).
-const PLANT_STATES: usize = 10;
+/// The plant's continuous states (5 degrees of freedom, their positions and rates, and the
+/// three integrated seat displacements; the FMU refuses another count).
+const PLANT_STATES: usize = 13;
 
 /// Model Exchange: one integrator stage of the plant, fmi2SetContinuousStates +
 /// fmi2GetDerivatives, in continuous-time mode (target <= 100 ns).
