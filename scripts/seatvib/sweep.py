@@ -41,7 +41,7 @@ import numpy as np
 from . import cosim, iso2631
 from .comfort import B6_CHANNELS, actuator_summary
 from .frequency import LinearModel, peak_table
-from .interface import DAMPING_PARAMETERS, HEAD_POINT_PARAMETERS, MASS_PARAMETERS, STIFFNESS_PARAMETERS
+from .interface import DAMPING_PARAMETERS, MASS_PARAMETERS, PARAMETERS, STIFFNESS_PARAMETERS
 
 FACTORS = ["mass_scale", "stiffness_scale", "damping_scale", "pole_scale", "pole_damping"]
 DEFAULTS = {"mass_scale": 1.0, "stiffness_scale": 1.0, "damping_scale": 1.0,
@@ -139,8 +139,10 @@ def run_sample(sample: dict, fmus: dict, design: str = "nominal", road_class: st
     nominal = cosim.start_values(plant)
     nominal.update(base or {})
     occ = occupant_params(nominal, sample)
+    # the controller's copy of the 26 model parameters (not the plant's head point, seat
+    # input mode or load options)
     cparams = {k: v for k, v in (nominal if design == "nominal" else occ).items()
-               if k not in HEAD_POINT_PARAMETERS}
+               if k in PARAMETERS}
     cparams["pole_scale"] = sample.get("pole_scale", DEFAULTS["pole_scale"])
     cparams["pole_damping"] = sample.get("pole_damping", DEFAULTS["pole_damping"])
     row = {k: sample[k] for k in ["sample"] + FACTORS if k in sample}
