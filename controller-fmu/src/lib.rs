@@ -466,6 +466,9 @@ impl Model for Controller {
 
 seatvib_fmi2::export_fmu!(Controller);
 
+/// The OSP-IS variable groups (rendered to `<ID>_OspModelDescription.xml`).
+pub mod osp;
+
 /// Model-specific documentation for documentation/index.html.
 pub fn documentation_html() -> String {
     "<h2>Control law</h2>\n<p>u = -Kp (q - T ub) - Kv q' with q = [x1, z1, theta1, theta2, s3] \

@@ -2,7 +2,8 @@
 //! which `scripts/build_fmus.sh` reads through `seatvib-fmu list --crates` and the Python front
 //! reads directly).
 //!
-//! To add an FMU: add its line to `fmus.txt` and its crate as a dependency of this package.
+//! To add an FMU: add its line to `fmus.txt` and its crate as a dependency of this package (the
+//! crate exports `description()`, `documentation_html()` and `osp::VARIABLE_GROUPS`).
 
 use seatvib_fmi2::Description;
 
@@ -35,6 +36,11 @@ pub const IDS: &[&str] = &ids::<{ FMUS.len() }>(FMUS);
 /// An FMU's description and its model-specific documentation HTML, by model identifier.
 pub fn lookup(id: &str) -> Option<(Description, String)> {
     generated_lookup(id)
+}
+
+/// An FMU's OSP-IS variable groups (its crate's `osp::VARIABLE_GROUPS`), by model identifier.
+pub fn osp_groups(id: &str) -> Option<&'static [crate::osp::GroupDecl]> {
+    generated_osp_groups(id)
 }
 
 #[cfg(test)]

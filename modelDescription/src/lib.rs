@@ -10,6 +10,9 @@
 //! - [`package`]: assembles the `.fmu` zip archive (model description, shared library,
 //!   documentation).
 //! - [`fmus`]: the list of FMUs this workspace ships (the one place to register a new FMU).
+//! - [`osp`]: writes the OSP-IS `<ID>_OspModelDescription.xml` (variable groups: ports,
+//!   forces, velocities, displacements) from an FMU crate's `osp::VARIABLE_GROUPS`, checked
+//!   against its variable table.
 //!
 //! The `seatvib-fmu` binary is a thin command-line front over these (`xml`, `update-xml`,
 //! `package`).
@@ -23,11 +26,13 @@ use seatvib_fmi2::Description;
 pub mod check;
 mod doc;
 pub mod fmus;
+pub mod osp;
 pub mod package;
 mod xml;
 
 pub use check::check;
 pub use doc::documentation;
+pub use osp::{render_osp, GroupDecl};
 pub use xml::{format_f64, render};
 
 /// The `generationDateAndTime` of the committed copies `modelDescription/<ID>.xml`: fixed, so
@@ -46,4 +51,10 @@ pub fn generation_tool() -> String {
 /// Renders the committed copy of a description (with [`COMMITTED_DATE`]).
 pub fn render_committed(desc: &Description) -> Result<String, String> {
     render(desc, COMMITTED_DATE)
+}
+
+/// Renders the committed copy of an FMU's `OspModelDescription.xml` (the same text `package`
+/// writes next to the `.fmu`: it carries no date).
+pub fn render_osp_committed(desc: &Description, groups: &[GroupDecl]) -> Result<String, String> {
+    render_osp(desc, groups, &generation_tool())
 }

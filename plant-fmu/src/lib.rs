@@ -487,6 +487,9 @@ mod wide {
 
 seatvib_fmi2::export_fmu!(Plant);
 
+/// The OSP-IS variable groups (rendered to `<ID>_OspModelDescription.xml`).
+pub mod osp;
+
 /// Model-specific documentation for documentation/index.html: the parameter provenance table
 /// and the conventions a user needs.
 pub fn documentation_html() -> String {

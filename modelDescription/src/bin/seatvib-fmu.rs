@@ -2,9 +2,13 @@
 //!
 //! ```text
 //! seatvib-fmu xml <ID>                                 print modelDescription.xml (committed form)
-//! seatvib-fmu update-xml                               rewrite modelDescription/<ID>.xml for every FMU
+//! seatvib-fmu osp-xml <ID>                             print <ID>_OspModelDescription.xml (OSP-IS)
+//! seatvib-fmu update-xml                               rewrite modelDescription/<ID>.xml and
+//!                                                      modelDescription/<ID>_OspModelDescription.xml
+//!                                                      for every FMU
 //! seatvib-fmu package <ID> --lib <lib.so> --out <dir> [--add-binary <platform>=<path>]...
-//!                                                      write <dir>/<ID>.fmu
+//!                                                      write <dir>/<ID>.fmu and, next to it,
+//!                                                      <dir>/<ID>_OspModelDescription.xml
 //! seatvib-fmu list [--crates]                          print the model identifiers
 //!                                                      (with --crates: `<ID> <cargo package>`)
 //! ```
@@ -19,10 +23,11 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use seatvib_model_description::{fmus, package, render_committed};
+use seatvib_model_description::{fmus, package, render_committed, render_osp_committed};
 
 const USAGE: &str = "usage:
   seatvib-fmu xml <ID>
+  seatvib-fmu osp-xml <ID>
   seatvib-fmu update-xml
   seatvib-fmu package <ID> --lib <path to lib<crate>.so> --out <dir> [--add-binary <platform>=<path>]...
       (platform: win64, win32 or darwin64; repeatable)
@@ -43,6 +48,28 @@ fn lookup(id: &str) -> Result<(seatvib_fmi2::Description, String), String> {
     fmus::lookup(id).ok_or_else(|| format!("unknown FMU {id:?}; known: {}", fmus::IDS.join(", ")))
 }
 
+/// The OSP-IS model description of an FMU (its variable groups, checked against its table).
+fn osp_xml(desc: &seatvib_fmi2::Description) -> Result<String, String> {
+    let id = desc.info.model_identifier;
+    let groups = fmus::osp_groups(id).ok_or_else(|| format!("{id}: no OSP-IS variable groups"))?;
+    render_osp_committed(desc, groups)
+        .map_err(|e| format!("invalid OSP-IS variable groups of {id}:\n{e}"))
+}
+
+/// Writes `text` to `path` unless it holds it already; prints what it did.
+fn update_file(path: &Path, text: &str) -> Result<(), String> {
+    let unchanged = std::fs::read_to_string(path).is_ok_and(|old| old == text);
+    if !unchanged {
+        std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    println!(
+        "{} {}",
+        if unchanged { "unchanged" } else { "wrote" },
+        path.display()
+    );
+    Ok(())
+}
+
 /// Folder of the committed XML copies (this package's folder).
 fn committed_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -56,21 +83,19 @@ fn run(args: &[String]) -> Result<(), String> {
             print!("{}", render_committed(&desc)?);
             Ok(())
         }
+        ["osp-xml", id] => {
+            let (desc, _) = lookup(id)?;
+            print!("{}", osp_xml(&desc)?);
+            Ok(())
+        }
         ["update-xml"] => {
             for id in fmus::IDS {
                 let (desc, _) = lookup(id)?;
                 let xml = render_committed(&desc)?;
-                let path = committed_dir().join(format!("{id}.xml"));
-                let unchanged = std::fs::read_to_string(&path).is_ok_and(|old| old == xml);
-                if !unchanged {
-                    std::fs::write(&path, xml)
-                        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-                }
-                println!(
-                    "{} {}",
-                    if unchanged { "unchanged" } else { "wrote" },
-                    path.display()
-                );
+                update_file(&committed_dir().join(format!("{id}.xml")), &xml)?;
+                let osp = osp_xml(&desc)?;
+                let name = format!("{id}_OspModelDescription.xml");
+                update_file(&committed_dir().join(name), &osp)?;
             }
             Ok(())
         }
@@ -78,8 +103,15 @@ fn run(args: &[String]) -> Result<(), String> {
             let (desc, extra) = lookup(id)?;
             let (lib, out, added) = package_options(rest)?;
             let time = package::packaging_time()?;
+            // checked before anything is written
+            let osp = osp_xml(&desc)?;
             let path = package::write_fmu_with(&desc, &extra, &lib, &added, &out, time)?;
             println!("{}", path.display());
+            // where OSP masters (libcosim) look for it: next to the .fmu, named after modelName
+            let osp_path = out.join(format!("{id}_OspModelDescription.xml"));
+            std::fs::write(&osp_path, osp)
+                .map_err(|e| format!("cannot write {}: {e}", osp_path.display()))?;
+            println!("{}", osp_path.display());
             Ok(())
         }
         ["list"] => {

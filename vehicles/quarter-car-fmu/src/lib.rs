@@ -456,6 +456,9 @@ impl Model for QuarterCarSeat {
 
 seatvib_fmi2::export_fmu!(QuarterCarSeat);
 
+/// The OSP-IS variable groups (rendered to `<ID>_OspModelDescription.xml`).
+pub mod osp;
+
 /// Model-specific documentation for documentation/index.html: conventions, the seat port,
 /// the equations, the road, the parameters with their defaults and where they come from.
 pub fn documentation_html() -> String {

@@ -1,0 +1,136 @@
+//! The OSP-IS variable groups of `SeatedBody5DOF` (Open Simulation Platform Interface
+//! Specification 1.0): plain data, rendered by `seatvib-model-description` into
+//! `SeatedBody5DOF_OspModelDescription.xml` and checked there against the variable table
+//! (unknown names, causalities, units).
+//!
+//! Axes: X forward, Y to the left, Z up; pitch (forward lean) is a rotation about +Y.
+//!
+//! - The seat port, one power bond per seat degree of freedom: `seat_port_x`, `seat_port_z`
+//!   (LinearMechanicalPort: the body's load on the seat out, the seat velocity in) and
+//!   `seat_pitch_port` (AngularMechanicalPort: the pitch moment out, the pitch rate in). The
+//!   loads are in the plant's convention: the dynamic load of the body on the seat along
+//!   +X / +Z / +pitch (a vehicle whose force input is positive down needs the opposite sign).
+//! - The seat displacements the plant also takes (`seat_displacement_x`,
+//!   `seat_displacement_z`, `seat_rotation`).
+//! - The actuator port: `actuator_force` (Fx, Fz) and `actuator_moment` (My), inputs from the
+//!   controller.
+//! - The body's states (the controller's inputs) per body: seat contact point P1
+//!   (`pelvis_displacement`, `pelvis_velocity`), trunk and head pitch, viscera; their
+//!   accelerations and the head point's.
+
+/// `(group name, OSP-IS type, members, axes)`: see `seatvib_model_description::GroupDecl`.
+pub const VARIABLE_GROUPS: &[(&str, &str, &[&str], &[&str])] = &[
+    // the seat port: power bonds
+    (
+        "seat_port_x",
+        "LinearMechanicalPort",
+        &["seat_load_x", "seat_velocity_x"],
+        &[],
+    ),
+    ("seat_load_x", "Force", &["seat_Fx"], &["x"]),
+    ("seat_velocity_x", "LinearVelocity", &["seat_vx"], &["x"]),
+    (
+        "seat_port_z",
+        "LinearMechanicalPort",
+        &["seat_load_z", "seat_velocity_z"],
+        &[],
+    ),
+    ("seat_load_z", "Force", &["seat_Fz"], &["z"]),
+    ("seat_velocity_z", "LinearVelocity", &["seat_vz"], &["z"]),
+    (
+        "seat_pitch_port",
+        "AngularMechanicalPort",
+        &["seat_moment", "seat_pitch_velocity"],
+        &[],
+    ),
+    ("seat_moment", "Torque", &["seat_My"], &["y"]),
+    (
+        "seat_pitch_velocity",
+        "AngularVelocity",
+        &["seat_pitch_rate"],
+        &["y"],
+    ),
+    // the seat port: displacements
+    (
+        "seat_displacement_x",
+        "LinearDisplacement",
+        &["seat_x"],
+        &["x"],
+    ),
+    (
+        "seat_displacement_z",
+        "LinearDisplacement",
+        &["seat_z"],
+        &["z"],
+    ),
+    (
+        "seat_rotation",
+        "AngularDisplacement",
+        &["seat_pitch"],
+        &["y"],
+    ),
+    // the actuator port (from the controller)
+    ("actuator_force", "Force", &["Fx", "Fz"], &["x", "z"]),
+    ("actuator_moment", "Torque", &["My"], &["y"]),
+    // the body's states (to the controller)
+    (
+        "pelvis_displacement",
+        "LinearDisplacement",
+        &["x1", "z1"],
+        &["x", "z"],
+    ),
+    (
+        "pelvis_velocity",
+        "LinearVelocity",
+        &["x1_dot", "z1_dot"],
+        &["x", "z"],
+    ),
+    ("trunk_pitch", "AngularDisplacement", &["theta1"], &["y"]),
+    (
+        "trunk_pitch_rate",
+        "AngularVelocity",
+        &["theta1_dot"],
+        &["y"],
+    ),
+    ("head_pitch", "AngularDisplacement", &["theta2"], &["y"]),
+    (
+        "head_pitch_rate",
+        "AngularVelocity",
+        &["theta2_dot"],
+        &["y"],
+    ),
+    // along the viscera axis in body 1: no x/y/z axis
+    ("viscera_displacement", "LinearDisplacement", &["s3"], &[]),
+    ("viscera_velocity", "LinearVelocity", &["s3_dot"], &[]),
+    // accelerations
+    (
+        "pelvis_acceleration",
+        "LinearAcceleration",
+        &["x1_ddot", "z1_ddot"],
+        &["x", "z"],
+    ),
+    (
+        "trunk_pitch_acceleration",
+        "AngularAcceleration",
+        &["theta1_ddot"],
+        &["y"],
+    ),
+    (
+        "head_pitch_acceleration",
+        "AngularAcceleration",
+        &["theta2_ddot"],
+        &["y"],
+    ),
+    (
+        "viscera_acceleration",
+        "LinearAcceleration",
+        &["s3_ddot"],
+        &[],
+    ),
+    (
+        "head_acceleration",
+        "LinearAcceleration",
+        &["head_ax", "head_az"],
+        &["x", "z"],
+    ),
+];
