@@ -20,7 +20,10 @@
 # seatvib-model-description) zips modelDescription.xml (rendered from the crate's variable
 # table), binaries/linux64/<ModelIdentifier>.so and documentation/index.html, and
 # scripts/doc_plots.py (with .venv/bin/python) simulates each FMU with its default parameters and
-# adds documentation/reference_run.png, the plot index.html shows. build/ is git-ignored.
+# adds documentation/reference_run.png, the plot index.html shows. `seatvib-fmu package` also
+# writes the FMU's OSP-IS variable groups next to it, build/fmus/<ModelIdentifier>_OspModelDescription.xml
+# (where libcosim looks for it; the committed copy is modelDescription/<ID>_OspModelDescription.xml).
+# build/ is git-ignored.
 #
 # --native: the same FMUs built by plain `cargo build --release` against this machine's glibc
 # (target/release), packaged into build/fmus-native/ without the plot: what the tests and the

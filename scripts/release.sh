@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The release bundle: dist/seatvib-<version>/ with the four shipped .fmu (glibc 2.17 Linux
-# binaries, reproducible archives), the .ssp files of the coupled systems (python -m seatvib.ssp),
-# a short user README (scripts/release/README.md) and SHA256SUMS.
+# binaries, reproducible archives), each with its OSP-IS <ID>_OspModelDescription.xml next to it
+# (as build/fmus has it), the .ssp files of the coupled systems (python -m seatvib.ssp), their
+# OspSystemStructure.xml (python -m seatvib.osp: osp/<vehicle>/OspSystemStructure.xml, the FMU
+# sources ../../<ID>.fmu), a short user README (scripts/release/README.md) and SHA256SUMS.
 #
 #   bash scripts/release.sh          -> dist/seatvib-<version>/ (dist/ is git-ignored)
 #
@@ -28,9 +30,11 @@ rm -rf "$out"
 mkdir -p "$out/ssp"
 mapfile -t ids < <(awk '!/^#/ && NF { print $1 }' modelDescription/fmus.txt)
 for id in "${ids[@]}"; do
-    cp "build/fmus/$id.fmu" "$out/"
+    cp "build/fmus/$id.fmu" "build/fmus/${id}_OspModelDescription.xml" "$out/"
 done
 .venv/bin/python -m seatvib.ssp --fmu-dir build/fmus --out "$out/ssp"
+# written against the bundle's own FMUs, so the relative sources point into the bundle
+.venv/bin/python -m seatvib.osp --fmu-dir "$out" --out "$out/osp"
 sed "s/@VERSION@/$version/g" scripts/release/README.md >"$out/README.md"
 (cd "$out" && find . -type f ! -name SHA256SUMS -printf '%P\n' | LC_ALL=C sort | xargs sha256sum >SHA256SUMS)
 
