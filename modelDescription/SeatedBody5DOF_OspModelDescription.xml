@@ -28,10 +28,19 @@
     </Unit>
   </UnitDefinitions>
   <VariableGroups>
+    <Force name="seat_load_on_vehicle_x">
+      <Variable ref="seat_load_on_vehicle_x" unit="N" axis="x"/>
+    </Force>
+    <Force name="seat_load_on_vehicle_z_down">
+      <Variable ref="seat_load_on_vehicle_z_down" unit="N" axis="z"/>
+    </Force>
     <Force name="actuator_force">
       <Variable ref="Fx" unit="N" axis="x"/>
       <Variable ref="Fz" unit="N" axis="z"/>
     </Force>
+    <Torque name="seat_moment_on_vehicle">
+      <Variable ref="seat_load_on_vehicle_My_nose_up" unit="N.m" axis="y"/>
+    </Torque>
     <Torque name="actuator_moment">
       <Variable ref="My" unit="N.m" axis="y"/>
     </Torque>
@@ -54,6 +63,12 @@
     <LinearDisplacement name="seat_displacement_z">
       <Variable ref="seat_z" unit="m" axis="z"/>
     </LinearDisplacement>
+    <LinearDisplacement name="seat_integrated_displacement_x">
+      <Variable ref="seat_x_integrated" unit="m" axis="x"/>
+    </LinearDisplacement>
+    <LinearDisplacement name="seat_integrated_displacement_z">
+      <Variable ref="seat_z_integrated" unit="m" axis="z"/>
+    </LinearDisplacement>
     <LinearDisplacement name="pelvis_displacement">
       <Variable ref="x1" unit="m" axis="x"/>
       <Variable ref="z1" unit="m" axis="z"/>
@@ -63,6 +78,9 @@
     </LinearDisplacement>
     <AngularDisplacement name="seat_rotation">
       <Variable ref="seat_pitch" unit="rad" axis="y"/>
+    </AngularDisplacement>
+    <AngularDisplacement name="seat_integrated_rotation">
+      <Variable ref="seat_pitch_integrated" unit="rad" axis="y"/>
     </AngularDisplacement>
     <AngularDisplacement name="trunk_pitch">
       <Variable ref="theta1" unit="rad" axis="y"/>

@@ -14,6 +14,12 @@
 //!   `seat_displacement_z`, `seat_rotation`).
 //! - The actuator port: `actuator_force` (Fx, Fz) and `actuator_moment` (My), inputs from the
 //!   controller.
+//! - The occupant's load in a vehicle frame with z down (x forward, y right, z down, pitch
+//!   nose-up positive; the axes below are that frame's): `seat_load_on_vehicle_x`,
+//!   `seat_load_on_vehicle_z_down` (Force) and `seat_moment_on_vehicle` (Torque), for a vehicle
+//!   whose force input is positive down (a power-bond chassis: connect its Force group to
+//!   `seat_load_on_vehicle_z_down`, no sign adapter); and the seat displacements the plant
+//!   integrates itself in `seat_input = velocity` (`seat_integrated_*`).
 //! - The body's states (the controller's inputs) per body: seat contact point P1
 //!   (`pelvis_displacement`, `pelvis_velocity`), trunk and head pitch, viscera; their
 //!   accelerations and the head point's.
@@ -67,6 +73,44 @@ pub const VARIABLE_GROUPS: &[(&str, &str, &[&str], &[&str])] = &[
         "seat_rotation",
         "AngularDisplacement",
         &["seat_pitch"],
+        &["y"],
+    ),
+    // the occupant's load in the z-down vehicle frame
+    (
+        "seat_load_on_vehicle_x",
+        "Force",
+        &["seat_load_on_vehicle_x"],
+        &["x"],
+    ),
+    (
+        "seat_load_on_vehicle_z_down",
+        "Force",
+        &["seat_load_on_vehicle_z_down"],
+        &["z"],
+    ),
+    (
+        "seat_moment_on_vehicle",
+        "Torque",
+        &["seat_load_on_vehicle_My_nose_up"],
+        &["y"],
+    ),
+    // the seat displacements integrated from the velocities (seat_input = velocity)
+    (
+        "seat_integrated_displacement_x",
+        "LinearDisplacement",
+        &["seat_x_integrated"],
+        &["x"],
+    ),
+    (
+        "seat_integrated_displacement_z",
+        "LinearDisplacement",
+        &["seat_z_integrated"],
+        &["z"],
+    ),
+    (
+        "seat_integrated_rotation",
+        "AngularDisplacement",
+        &["seat_pitch_integrated"],
         &["y"],
     ),
     // the actuator port (from the controller)

@@ -25,9 +25,21 @@ libcosim's fixed-step algorithm is a Jacobi master (every FMU steps from the val
 after the previous step; all steps first, then all transfers), the scheme of
 ``seatvib.system.simulate(..., scheme="jacobi")``: tests/python/test_osp.py compares the two.
 
+The power-bond system (`write_power_bond_osp`): the plant bonded to a force/velocity chassis (the
+test vehicle tests/power-bond-vehicle, or any FMU with a z-down ``force`` input and ``velocity``
+output): the plant's ``seat_load_on_vehicle_z_down`` Force group to the chassis' Force group by a
+group connection, the chassis velocity (down +) to the plant's ``seat_vz`` (up +) through a
+``<LinearTransformation factor="-1">`` (a sign a bond cannot change; no adapter FMU, no ``<Sum>``).
+The plant belongs in ``seat_input = velocity`` there, but libcosim 0.11 drops FMI 2.0 Enumeration
+variables, so it cannot set that parameter (`libcosim_can_set`).
+
+`run_jacobi` is an fmpy master of libcosim's scheme for any such connection list (factors
+included); on the shipped system it equals ``seatvib.system``'s Jacobi master bit for bit.
+
 Command line::
 
     python -m seatvib.osp                      # build/osp/QuarterCarSeat/OspSystemStructure.xml, HalfCarSeat/...
+    python -m seatvib.osp --power-bond build/test-fmus/PowerBondVehicle.fmu   # build/osp/PowerBondVehicle/...
     python -m seatvib.osp --vehicle PATH.fmu   # build/osp/<its model identifier>/OspSystemStructure.xml
     python -m seatvib.osp --open-loop --param vehicle.road_class=4 --step 5e-4 --out DIR
 """
@@ -227,26 +239,55 @@ def system_structure(vehicle: Path, plant: Path, controller: Path, out_dir: Path
     params.setdefault("controller", {})
     params["controller"].setdefault("enabled", True)
     fmus = dict(zip(COMPONENTS, (Path(vehicle), Path(plant), Path(controller))))
+    return generic_structure(fmus, [c + (1.0,) for c in connections()], out_dir, params, step,
+                             "vehicle -> seated body <-> pole-placement controller, the seat load "
+                             "back to the vehicle")
+
+
+# ---- the power-bond system: plant (seat_input = velocity) <-> a force/velocity chassis ----------
+
+# (output component, variable, input component, variable, factor): the plant's load in the z-down
+# vehicle frame drives the chassis force (positive down, the same sign); the chassis velocity
+# (positive down) is the opposite of the plant's seat_vz (up +), the one sign change a pure bond
+# cannot make: a libcosim <LinearTransformation factor="-1">.
+POWER_BOND_CONNECTIONS = [
+    ("plant", "seat_load_on_vehicle_z_down", "vehicle", "force", 1.0),
+    ("vehicle", "velocity", "plant", "seat_vz", -1.0),
+]
+# seat_load_includes_static: the test vehicle is modelled about its equilibrium without the
+# occupant, so the occupant's weight enters through the force.
+POWER_BOND_PARAMS = {"plant": {"seat_load_includes_static": True}}
+
+
+def generic_structure(fmus: dict[str, Path], connections, out_dir: Path, params: dict | None = None,
+                      step: float = 1e-3, comment: str = "") -> str:
+    """An OspSystemStructure.xml for the components `fmus` ({name: .fmu}, each with its OSP model
+    description next to it) and `connections` [(output component, variable, input component,
+    variable, factor)]: the factor-1 connections as group connections where the groups allow
+    (`group_connections`), else plain; a factor other than 1 as a LinearTransformation function
+    (libcosim: out = factor * in) with its two signal connections."""
+    params = params or {}
     groups = {}
     for comp, f in fmus.items():
         omd = osp_model_description_path(f)
         if not omd.is_file():
-            raise ValueError(f"{omd} is missing: {f.name} needs its OSP model description next to it "
-                             "(seatvib-fmu package writes it)")
+            raise ValueError(f"{omd} is missing: {Path(f).name} needs its OSP model description next "
+                             "to it")
         groups[comp] = read_groups(omd)
     caus = {comp: causalities(f) for comp, f in fmus.items()}
-    taken, plain = group_connections(connections(), groups, caus)
-
-    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
-             "<!-- vehicle -> seated body <-> pole-placement controller, the seat load back to the "
-             "vehicle (written by seatvib.osp) -->",
-             f'<OspSystemStructure xmlns="{OSS_NS}" version="0.1">',
-             "  <StartTime>0.0</StartTime>",
-             f"  <BaseStepSize>{float(step)!r}</BaseStepSize>",
-             # libcosim 0.11 (libcosimpy 0.0.6) refuses a file without it, the schema's default
-             # notwithstanding ("Invalid algorithm choice")
-             "  <Algorithm>fixedStep</Algorithm>",
-             "  <Simulators>"]
+    direct = [c[:4] for c in connections if c[4] == 1.0]
+    scaled = [c for c in connections if c[4] != 1.0]
+    taken, plain = group_connections(direct, groups, caus)
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>']
+    if comment:
+        lines.append(f"<!-- {comment} (written by seatvib.osp) -->")
+    lines += [f'<OspSystemStructure xmlns="{OSS_NS}" version="0.1">',
+              "  <StartTime>0.0</StartTime>",
+              f"  <BaseStepSize>{float(step)!r}</BaseStepSize>",
+              # libcosim 0.11 (libcosimpy 0.0.6) refuses a file without it, the schema's default
+              # notwithstanding ("Invalid algorithm choice")
+              "  <Algorithm>fixedStep</Algorithm>",
+              "  <Simulators>"]
     for comp, f in fmus.items():
         src = Path(os.path.relpath(Path(f).resolve(), Path(out_dir).resolve())).as_posix()
         values = params.get(comp, {})
@@ -262,7 +303,13 @@ def system_structure(vehicle: Path, plant: Path, controller: Path, out_dir: Path
             lines.append(f"        <InitialValue variable={quoteattr(p)}>{_initial_value(by_name[p], value)}"
                          "</InitialValue>")
         lines += ["      </InitialValues>", "    </Simulator>"]
-    lines += ["  </Simulators>", "  <Connections>"]
+    lines.append("  </Simulators>")
+    if scaled:
+        lines.append("  <Functions>")
+        for ca, va, cb, vb, factor in scaled:
+            lines.append(f'    <LinearTransformation name="{cb}.{vb}" factor="{float(factor)!r}" offset="0.0"/>')
+        lines.append("  </Functions>")
+    lines.append("  <Connections>")
     for ca, ga, cb, gb in taken:
         lines += ["    <VariableGroupConnection>",
                   f"      <VariableGroup simulator={quoteattr(ca)} name={quoteattr(ga)}/>",
@@ -273,8 +320,101 @@ def system_structure(vehicle: Path, plant: Path, controller: Path, out_dir: Path
                   f"      <Variable simulator={quoteattr(ca)} name={quoteattr(va)}/>",
                   f"      <Variable simulator={quoteattr(cb)} name={quoteattr(vb)}/>",
                   "    </VariableConnection>"]
+    for ca, va, cb, vb, _ in scaled:
+        fn = quoteattr(f"{cb}.{vb}")
+        lines += ["    <SignalConnection>",
+                  f"      <Variable simulator={quoteattr(ca)} name={quoteattr(va)}/>",
+                  f'      <Signal function={fn} name="in"/>',
+                  "    </SignalConnection>",
+                  "    <SignalConnection>",
+                  f'      <Signal function={fn} name="out"/>',
+                  f"      <Variable simulator={quoteattr(cb)} name={quoteattr(vb)}/>",
+                  "    </SignalConnection>"]
     lines += ["  </Connections>", "</OspSystemStructure>", ""]
     return "\n".join(lines)
+
+
+def write_power_bond_osp(out, vehicle_fmu_path, plant_fmu=None, step: float = 1e-3,
+                         params: dict | None = None) -> Path:
+    """Writes the power-bond system plant <-> force/velocity chassis (`POWER_BOND_CONNECTIONS`) as
+    ``out`` (an .xml path) or ``<out>/<vehicle id>/OspSystemStructure.xml``. The plant should run
+    with seat_input = velocity; libcosim 0.11 cannot set that Enumeration (it ignores FMI 2.0
+    Enumeration variables), so the file does not set it: see `libcosim_can_set`."""
+    plant_fmu = Path(plant_fmu or plant_and_controller()[0])
+    vfmu = Path(vehicle_fmu_path)
+    out = Path(out)
+    if out.suffix != ".xml":
+        out = out / cosim.model_description(vfmu).coSimulation.modelIdentifier / "OspSystemStructure.xml"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    merged = {k: dict(v) for k, v in POWER_BOND_PARAMS.items()}
+    for comp, values in (params or {}).items():
+        merged.setdefault(comp, {}).update(values)
+    text = generic_structure({"plant": plant_fmu, "vehicle": vfmu}, POWER_BOND_CONNECTIONS, out.parent,
+                             merged, step, "seated body (seat_input = velocity) <-> force/velocity chassis: "
+                             "the occupant's z-down load drives the chassis force, the chassis "
+                             "velocity (down +) times -1 is the seat velocity")
+    out.write_text(text, encoding="utf-8")
+    return out
+
+
+def libcosim_can_set(fmu, name: str) -> bool:
+    """Whether libcosim exposes variable `name` of `fmu` (it drops FMI 2.0 Enumerations)."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.FATAL)
+    ex = CosimExecution.from_step_size(step_size=1_000_000)
+    slave = CosimLocalSlave(fmu_path=str(fmu), instance_name="probe")
+    idx = ex.add_local_slave(local_slave=slave)
+    names = {v.name.decode() for v in ex.slave_variables(idx)}
+    del slave, ex
+    return name in names
+
+
+def run_jacobi(fmus: dict[str, Path], connections, h: float, n: int, observe,
+               params: dict | None = None) -> dict[str, np.ndarray]:
+    """An fmpy master in libcosim's fixed-step scheme (its fixed_step_algorithm): after
+    initialization every connection is transferred once (input = factor * output, the outputs at
+    t_0); then per step every FMU steps from the inputs it holds (Jacobi), the observed outputs are
+    read, and every connection is transferred again (functions after the FMU-to-FMU transfers,
+    within the same step). connections: [(output component, variable, input component, variable,
+    factor)]; params set in initialization mode; observe: ["component.variable", ...] Real
+    outputs. Returns {"time": t_1 .. t_n, name: values}."""
+    slaves = {c: cosim.Slave(f, c).instantiate() for c, f in fmus.items()}
+    try:
+        for c, s in slaves.items():
+            s.initialize((params or {}).get(c))
+
+        def port(component, variable):
+            return slaves[component], slaves[component].port([variable])
+
+        src = [(port(a, va), float(k)) for a, va, _, _, k in connections]
+        dst = [port(b, vb) for _, _, b, vb, _ in connections]
+        reads = [(port(*o.split(".", 1)), o) for o in observe]
+
+        def value(slave_port) -> float:
+            slave, p = slave_port
+            return float(slave.fetch(p)[0])
+
+        def transfer():
+            values = [k * value(sp) for sp, k in src]  # all reads first, then all sets
+            for (slave, p), v in zip(dst, values):
+                slave.put(p, [v])
+
+        transfer()
+        cols = {o: np.empty(n) for o in observe}
+        for k in range(n):
+            t = k * h
+            for s in slaves.values():
+                s.step(t, h)
+            for sp, o in reads:
+                cols[o][k] = value(sp)
+            transfer()
+    finally:
+        for s in slaves.values():
+            s.free()
+    return {"time": np.arange(1, n + 1) * h, **cols}
 
 
 def write_osp(out, vehicle="quarter", params: dict | None = None, step: float = 1e-3, fmus=None,
@@ -348,8 +488,14 @@ def main(argv=None) -> int:
     ap.add_argument("--open-loop", action="store_true", help="controller enabled = false")
     ap.add_argument("--param", action="append", metavar="COMPONENT.NAME=VALUE",
                     help="initial value, e.g. vehicle.speed=10 (repeatable)")
+    ap.add_argument("--power-bond", metavar="PATH.fmu",
+                    help="instead: the plant bonded to this force/velocity chassis FMU")
     a = ap.parse_args(argv)
     params = _parse_params(a.param)
+    if a.power_bond:
+        plant = plant_and_controller(fmu_dir(a.fmu_dir))[0]
+        print(f"wrote {write_power_bond_osp(a.out, a.power_bond, plant, a.step, params)}")
+        return 0
     if a.open_loop:
         params.setdefault("controller", {})["enabled"] = False
     vehicles = a.vehicle or list(VEHICLES)

@@ -344,3 +344,85 @@ def test_libcosim_runs_the_osp_system_like_the_fmpy_jacobi_master(key, closed, t
         assert np.max(np.abs(jac["controller.Fz"])) > 10.0
     assert errs[worst] < 1e-9, errs
     assert ssp_diff < 1e-12
+
+
+# ---- the power-bond system: plant <-> force/velocity chassis ---------------------------------
+
+POWER_BOND_ID = "PowerBondVehicle"
+POWER_BOND_OBSERVE = ["vehicle.velocity", "vehicle.acceleration", "plant.z1", "plant.z1_dot", "plant.theta1",
+                      "plant.seat_Fz", "plant.seat_load_on_vehicle_z_down", "plant.seat_z_integrated"]
+
+
+@pytest.fixture(scope="module")
+def power_bond_fmu():
+    path = REPO / "build" / "test-fmus" / f"{POWER_BOND_ID}.fmu"
+    if not path.is_file():
+        pytest.fail(f"{path} missing: run `bash scripts/build_fmus.sh` (it packages the test vehicle)")
+    return path
+
+
+def test_power_bond_vehicle_osp_model_description(power_bond_fmu, omd_schema):
+    omd = osp.osp_model_description_path(power_bond_fmu)
+    assert omd.is_file(), "the test vehicle's packager writes its OSP model description next to it"
+    doc = etree.parse(str(omd))
+    assert schema_errors(omd_schema, doc) == []
+    assert rule_errors(doc, cosim.model_description(power_bond_fmu)) == []
+    port = osp.read_groups(omd)["chassis_port"]
+    assert port.type == "LinearMechanicalPort"
+    assert [c.variables for c in port.children] == [["force"], ["velocity"]]
+
+
+def test_generic_jacobi_master_is_the_system_masters_jacobi_scheme(plant_fmu, controller_fmu):
+    """The generic fmpy master of libcosim's scheme (seatvib.osp.run_jacobi) reproduces
+    seatvib.system's Jacobi master on the shipped system, bit for bit: the same scheme."""
+    h, n = 1e-3, 500
+    fmus = {"vehicle": require_fmu(VEHICLES["quarter"]), "plant": plant_fmu, "controller": controller_fmu}
+    got = osp.run_jacobi(fmus, [c + (1.0,) for c in ssp.connections()], h, n, OBSERVE[:16],
+                         {"controller": {"enabled": True}})
+    want = jacobi_columns(system.simulate(fmus["vehicle"], n * h, h, closed_loop=True, scheme="jacobi"))
+    for o in OBSERVE[:16]:
+        np.testing.assert_array_equal(got[o], want[o][:n], err_msg=o)
+
+
+@pytest.mark.timeout(200)
+def test_power_bond_system_in_libcosim_equals_the_fmpy_master(power_bond_fmu, plant_fmu, oss_schema,
+                                                                tmp_path):
+    """plant <-> PowerBondVehicle from its OspSystemStructure.xml: the occupant's z-down load
+    bonded to the chassis force by a variable-group connection (Force to Force, no sign change,
+    the occupant's weight included), the chassis velocity (down +) to the plant's seat_vz (up +)
+    through a LinearTransformation of factor -1 (the one sign change a bond cannot make). The
+    plant should run with seat_input = velocity, but libcosim 0.11 drops FMI 2.0 Enumeration
+    variables and cannot set it: then both masters run the plant's default mode (seat_vz
+    coupled, the seat displacement inputs held at 0), and this test checks the OSP machinery
+    (nested group found by name, the function, the scheme); it switches to velocity mode by
+    itself once the plant's seat_input is settable by libcosim."""
+    h, n = 1e-3, 1000
+    path = osp.write_power_bond_osp(tmp_path / "pb", power_bond_fmu, plant_fmu, step=h)
+    doc = etree.parse(str(path))
+    assert schema_errors(oss_schema, doc) == []
+    root = doc.getroot()
+    groups = root.findall(f"{{{OSS}}}Connections/{{{OSS}}}VariableGroupConnection")
+    assert [[g.get("name") for g in c] for c in groups] == [
+        ["seat_load_on_vehicle_z_down", "chassis_force"]]
+    assert root.find(f"{{{OSS}}}Functions/{{{OSS}}}LinearTransformation").get("factor") == "-1.0"
+    velocity_mode = osp.libcosim_can_set(plant_fmu, "seat_input")
+    params = {k: dict(v) for k, v in osp.POWER_BOND_PARAMS.items()}
+    if velocity_mode:
+        params["plant"]["seat_input"] = 2
+        path = osp.write_power_bond_osp(tmp_path / "pb2", power_bond_fmu, plant_fmu, step=h,
+                                        params={"plant": {"seat_input": 2}})
+    got = osp.run_libcosim(path, n, POWER_BOND_OBSERVE)
+    fmus = {"plant": plant_fmu, "vehicle": power_bond_fmu}
+    want = osp.run_jacobi(fmus, osp.POWER_BOND_CONNECTIONS, h, n, POWER_BOND_OBSERVE, params)
+    errs = {o: rel_err(got[o], want[o]) for o in POWER_BOND_OBSERVE if np.max(np.abs(want[o])) > 0}
+    worst = max(errs, key=errs.get)
+    mode = "velocity" if velocity_mode else "displacement_and_velocity (libcosim cannot set seat_input)"
+    print(f"\nplant ({mode}) <-> {POWER_BOND_ID}, libcosim OspSystemStructure vs fmpy master, "
+          f"{n} steps of {h}: {errs[worst]:.2e} ({worst}); chassis velocity peak "
+          f"{np.max(np.abs(want['vehicle.velocity'])):.4f} m/s")
+    merge_json(RESULTS_DIR / "osp_results.json", {"power bond": {
+        "plant mode": mode, "libcosim_osp_vs_fmpy": errs[worst], "worst": worst}})
+    # the occupant's weight (seat_load_includes_static) sets the chassis moving, two-way
+    assert np.max(np.abs(want["vehicle.velocity"])) > 1e-3
+    assert np.max(np.abs(want["plant.z1_dot"])) > 1e-4
+    assert errs[worst] < 1e-9, errs

@@ -1,4 +1,5 @@
-//! Packages the test vehicle as `<out>/PowerBondVehicle.fmu` with the workspace's packager:
+//! Packages the test vehicle as `<out>/PowerBondVehicle.fmu` with the workspace's packager, and
+//! its OSP-IS variable groups next to it as `<out>/PowerBondVehicle_OspModelDescription.xml`:
 //! `cargo run -p power-bond-vehicle --example package -- --lib <libpower_bond_vehicle.so>
 //! --out <dir>` (scripts/build_fmus.sh runs it into build/test-fmus/). Not a shipped FMU: it
 //! is not in modelDescription/fmus.txt.
@@ -6,7 +7,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use seatvib_model_description::package;
+use seatvib_model_description::{package, render_osp_committed};
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -27,18 +28,29 @@ fn main() -> ExitCode {
         eprintln!("usage: package --lib <libpower_bond_vehicle.so> --out <dir>");
         return ExitCode::from(2);
     };
-    let result = package::packaging_time().and_then(|time| {
-        package::write_fmu(
-            &power_bond_vehicle::description(),
-            &power_bond_vehicle::documentation_html(),
-            &lib,
-            &out,
-            time,
-        )
-    });
+    let desc = power_bond_vehicle::description();
+    let result = render_osp_committed(&desc, power_bond_vehicle::osp::VARIABLE_GROUPS)
+        .map_err(|e| format!("invalid OSP-IS variable groups:\n{e}"))
+        .and_then(|osp| {
+            let time = package::packaging_time()?;
+            let fmu = package::write_fmu(
+                &desc,
+                &power_bond_vehicle::documentation_html(),
+                &lib,
+                &out,
+                time,
+            )?;
+            let osp_path = out.join(format!(
+                "{}_OspModelDescription.xml",
+                desc.info.model_identifier
+            ));
+            std::fs::write(&osp_path, osp)
+                .map_err(|e| format!("cannot write {}: {e}", osp_path.display()))?;
+            Ok((fmu, osp_path))
+        });
     match result {
-        Ok(path) => {
-            println!("{}", path.display());
+        Ok((fmu, osp_path)) => {
+            println!("{}\n{}", fmu.display(), osp_path.display());
             ExitCode::SUCCESS
         }
         Err(e) => {

@@ -284,6 +284,9 @@ impl Model for PowerBondVehicle {
 
 seatvib_fmi2::export_fmu!(PowerBondVehicle);
 
+/// The OSP-IS variable groups (rendered to `PowerBondVehicle_OspModelDescription.xml`).
+pub mod osp;
+
 /// The documentation page's model section.
 pub fn documentation_html() -> String {
     "<h2>Test vehicle of power-bond kind (not shipped)</h2>\n<p>All vertical quantities \
