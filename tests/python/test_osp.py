@@ -312,6 +312,9 @@ def test_libcosim_needs_the_osp_model_descriptions(tmp_path, plant_fmu, controll
         shutil.copy(f, fmus / f.name)
         shutil.copy(osp.osp_model_description_path(f), fmus)
     path = osp.write_osp(tmp_path / "sys", "quarter", fmus=fmus)
+    ex = CosimExecution.from_osp_config_file(str(path))  # loads with them
+    assert ex.num_slaves() == 3
+    del ex
     (fmus / f"{plant_fmu.stem}_OspModelDescription.xml").unlink()
     with pytest.raises(AssertionError, match="Unable to create execution"):
         CosimExecution.from_osp_config_file(str(path))
