@@ -22,13 +22,19 @@ systems' OspSystemStructure.xml, and libcosim running them with variable-group c
   them); with them, 1 s of the default class-C road at h = 1 ms equals the fmpy master in
   libcosim's scheme (Jacobi: seatvib.system, scheme="jacobi") to 1e-9 relative, and the libcosim
   run of the .ssp of the same system (plain connections) to round-off.
+* The power-bond system, plant <-> the test vehicle PowerBondVehicle (build/test-fmus, its OSP
+  model description next to it): the occupant's z-down load bonded to the chassis force group,
+  the chassis velocity (down +) into seat_vz (up +) through a LinearTransformation of -1; libcosim
+  equals `seatvib.osp.run_jacobi` (an fmpy master of libcosim's scheme for any connection list,
+  itself bit-identical to seatvib.system's Jacobi master on the shipped system) to 1e-9. The
+  plant runs in its default mode there: libcosim 0.11 cannot set the Enumeration seat_input
+  (see the test's docstring); the test switches to velocity mode when it can.
 """
 
 from __future__ import annotations
 
 import copy
 import shutil
-from pathlib import Path
 
 import numpy as np
 import pytest
