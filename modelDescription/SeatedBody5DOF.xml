@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SeatedBody5DOF" guid="{ea4b29f5-c3db-38ae-defe-d28018b51224}" description="5-DOF seated human body (femur/pelvis/vertebra, head, viscera) in the sagittal plane: seat motion and actuator loads in, body motion and seat loads out. Linearised about static equilibrium, exact zero-order-hold stepping." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SeatedBody5DOF" guid="{64449b96-806f-14ff-f47c-f8a53a011532}" description="5-DOF seated human body (femur/pelvis/vertebra, head, viscera) in the sagittal plane: seat motion and actuator loads in, body motion and seat loads out. Linearised about static equilibrium, exact zero-order-hold stepping." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="SeatedBody5DOF" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="SeatedBody5DOF" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -56,14 +56,6 @@
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="SeatInput">
-      <Enumeration>
-        <Item name="displacement_and_velocity" value="1" description="The seat displacements and velocities are inputs (seat_x .. seat_pitch_rate)"/>
-        <Item name="velocity" value="2" description="Only the seat velocities are inputs (seat_vx, seat_vz, seat_pitch_rate); the plant integrates the displacements exactly for velocities held over each step"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls refused with fmi2Error or fmi2Fatal, and why"/>
     <Category name="logStatusWarning" description="Calls that returned fmi2Warning or fmi2Discard"/>
@@ -243,8 +235,8 @@
     <ScalarVariable name="head_point_z" valueReference="56" description="Upward offset of the head measurement point (head_ax, head_az) from the head centre G2 (head axes); 0 = G2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="seat_input" valueReference="57" description="Where the seat displacements come from: displacement_and_velocity (1, default): the inputs seat_x, seat_z, seat_pitch and their rates; velocity (2): only seat_vx, seat_vz, seat_pitch_rate, integrated by the plant exactly for velocities held over each step (the seat ramps within the step; the displacement inputs are ignored); for force/velocity (power-bond) vehicles" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="SeatInput" start="1"/>
+    <ScalarVariable name="seat_input" valueReference="57" description="Where the seat displacements come from: displacement_and_velocity (1, default): the inputs seat_x, seat_z, seat_pitch and their rates; velocity (2): only seat_vx, seat_vz, seat_pitch_rate, integrated by the plant exactly for velocities held over each step (the seat ramps within the step; the displacement inputs are ignored); for force/velocity (power-bond) vehicles. An Integer, not an Enumeration: libcosim 0.11 (OSP) drops FMI 2.0 Enumeration variables, and OSP is where power-bond vehicles live" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="seat_x_integrated" valueReference="58" description="Integral of seat_vx from 0 at initialization (the seat displacement the body sees in seat_input = velocity; a state in Model Exchange)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>

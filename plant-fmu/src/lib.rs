@@ -8,18 +8,12 @@
 //! ([`documentation_html`]).
 
 use seatvib_fmi2::{
-    Capabilities, DefaultExperiment, EnumType, Known, Model, ModelInfo, TableBuilder, Unknown,
-    VarType, Variable as Var,
+    Capabilities, DefaultExperiment, Known, Model, ModelInfo, TableBuilder, Unknown, VarType,
+    Variable as Var,
 };
 use seatvib_model::{
     HeadPoint, InputVec, LinearModel, Params, PlantSimulator, SeatInput, Vec10, Vec5,
-    HEAD_POINT_PARAMETERS, N_PARAMS, N_SEAT_DISPLACEMENTS, PARAMETERS, SEAT_INPUT_ITEMS,
-};
-
-/// The `seat_input` parameter's type: where the body's seat displacements come from.
-static SEAT_INPUT: EnumType = EnumType {
-    name: "SeatInput",
-    items: SEAT_INPUT_ITEMS,
+    HEAD_POINT_PARAMETERS, N_PARAMS, N_SEAT_DISPLACEMENTS, PARAMETERS,
 };
 
 /// The integrated seat displacements: (name, unit, display unit, the input velocity).
@@ -132,7 +126,7 @@ pub struct PlantVars {
     /// The two head-point parameters ([`HEAD_POINT_PARAMETERS`]), declared after the outputs
     /// so that every other value reference is what it was before they existed.
     head_point: usize,
-    /// The `seat_input` Enumeration parameter (declared after the head point, like every
+    /// The `seat_input` Integer parameter (declared after the head point, like every
     /// later variable, so no earlier value reference moves).
     seat_input: usize,
     /// The first of the three integrated seat displacements (outputs; states in ME).
@@ -259,7 +253,7 @@ impl Model for Plant {
             stop_time: 10.0,
             step_size: 1e-3,
         },
-        enum_types: &[&SEAT_INPUT],
+        enum_types: &[],
     };
 
     const CAPABILITIES: Capabilities = Capabilities {
@@ -509,9 +503,12 @@ impl Model for Plant {
                  default): the inputs seat_x, seat_z, seat_pitch and their rates; velocity (2): \
                  only seat_vx, seat_vz, seat_pitch_rate, integrated by the plant exactly for \
                  velocities held over each step (the seat ramps within the step; the \
-                 displacement inputs are ignored); for force/velocity (power-bond) vehicles",
+                 displacement inputs are ignored); for force/velocity (power-bond) vehicles. \
+                 An Integer, not an Enumeration: libcosim 0.11 (OSP) drops FMI 2.0 Enumeration \
+                 variables, and OSP is where power-bond vehicles live",
             )
-            .with_type(VarType::Enumeration(&SEAT_INPUT)),
+            .with_type(VarType::Integer)
+            .with_range(Some(1.0), Some(2.0)),
         );
         let integrated = t.add_all(INTEGRATED.iter().map(|&(name, unit, display, rate)| {
             Var::output(
@@ -591,7 +588,7 @@ impl Model for Plant {
         let model = LinearModel::new(&params).map_err(|e| e.to_string())?;
         let mut offsets = [0.0; 2];
         offsets.copy_from_slice(&values[vars.head_point..vars.head_point + 2]);
-        let seat_input = SeatInput::from_item(values[vars.seat_input])?;
+        let seat_input = SeatInput::from_code(values[vars.seat_input])?;
         let static_loads = params.static_seat_loads();
         values[vars.seated_mass] = params.seated_mass();
         values[vars.seated_mass + 1] = static_loads[1];
@@ -839,7 +836,7 @@ mod tests {
     }
 
     #[test]
-    fn a_seat_input_outside_the_enumeration_is_refused() {
+    fn a_seat_input_outside_its_two_modes_is_refused() {
         let (description, vars) = describe_with_vars::<Plant>();
         for bad in [0.0, 3.0] {
             let mut values = description.start_values();

@@ -30,8 +30,9 @@ test vehicle tests/power-bond-vehicle, or any FMU with a z-down ``force`` input 
 output): the plant's ``seat_load_on_vehicle_z_down`` Force group to the chassis' Force group by a
 group connection, the chassis velocity (down +) to the plant's ``seat_vz`` (up +) through a
 ``<LinearTransformation factor="-1">`` (a sign a bond cannot change; no adapter FMU, no ``<Sum>``).
-The plant belongs in ``seat_input = velocity`` there, but libcosim 0.11 drops FMI 2.0 Enumeration
-variables, so it cannot set that parameter (`libcosim_can_set`).
+The plant runs in ``seat_input = velocity`` there (an Integer parameter: libcosim 0.11 drops FMI
+2.0 Enumeration variables, so a mode switch an OSP user must set cannot be one; `libcosim_can_set`
+checks that libcosim sees it).
 
 `run_jacobi` is an fmpy master of libcosim's scheme for any such connection list (factors
 included); on the shipped system it equals ``seatvib.system``'s Jacobi master bit for bit.
@@ -256,7 +257,7 @@ POWER_BOND_CONNECTIONS = [
 ]
 # seat_load_includes_static: the test vehicle is modelled about its equilibrium without the
 # occupant, so the occupant's weight enters through the force.
-POWER_BOND_PARAMS = {"plant": {"seat_load_includes_static": True}}
+POWER_BOND_PARAMS = {"plant": {"seat_input": 2, "seat_load_includes_static": True}}  # 2: velocity
 
 
 def generic_structure(fmus: dict[str, Path], connections, out_dir: Path, params: dict | None = None,
@@ -338,8 +339,8 @@ def write_power_bond_osp(out, vehicle_fmu_path, plant_fmu=None, step: float = 1e
                          params: dict | None = None) -> Path:
     """Writes the power-bond system plant <-> force/velocity chassis (`POWER_BOND_CONNECTIONS`) as
     ``out`` (an .xml path) or ``<out>/<vehicle id>/OspSystemStructure.xml``. The plant should run
-    with seat_input = velocity; libcosim 0.11 cannot set that Enumeration (it ignores FMI 2.0
-    Enumeration variables), so the file does not set it: see `libcosim_can_set`."""
+    with seat_input = velocity (2) and the occupant's weight in its load (`POWER_BOND_PARAMS`,
+    overridden per component by `params`)."""
     plant_fmu = Path(plant_fmu or plant_and_controller()[0])
     vfmu = Path(vehicle_fmu_path)
     out = Path(out)

@@ -87,7 +87,7 @@ class _ME:
         vr = {v.name: v.valueReference for v in md.modelVariables}
         kind = {v.name: v.type for v in md.modelVariables}
         for name, value in (parameters or {}).items():
-            if kind[name] == "Enumeration":
+            if kind[name] in ("Integer", "Enumeration"):
                 self.fmu.setInteger([vr[name]], [int(value)])
             else:
                 self.fmu.setReal([vr[name]], [value])

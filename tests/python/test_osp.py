@@ -26,9 +26,8 @@ systems' OspSystemStructure.xml, and libcosim running them with variable-group c
   model description next to it): the occupant's z-down load bonded to the chassis force group,
   the chassis velocity (down +) into seat_vz (up +) through a LinearTransformation of -1; libcosim
   equals `seatvib.osp.run_jacobi` (an fmpy master of libcosim's scheme for any connection list,
-  itself bit-identical to seatvib.system's Jacobi master on the shipped system) to 1e-9. The
-  plant runs in its default mode there: libcosim 0.11 cannot set the Enumeration seat_input
-  (see the test's docstring); the test switches to velocity mode when it can.
+  itself bit-identical to seatvib.system's Jacobi master on the shipped system) to 1e-9, with the
+  plant in seat_input = velocity (an Integer, so libcosim can set it).
 """
 
 from __future__ import annotations
@@ -400,11 +399,8 @@ def test_power_bond_system_in_libcosim_equals_the_fmpy_master(power_bond_fmu, pl
     bonded to the chassis force by a variable-group connection (Force to Force, no sign change,
     the occupant's weight included), the chassis velocity (down +) to the plant's seat_vz (up +)
     through a LinearTransformation of factor -1 (the one sign change a bond cannot make). The
-    plant should run with seat_input = velocity, but libcosim 0.11 drops FMI 2.0 Enumeration
-    variables and cannot set it: then both masters run the plant's default mode (seat_vz
-    coupled, the seat displacement inputs held at 0), and this test checks the OSP machinery
-    (nested group found by name, the function, the scheme); it switches to velocity mode by
-    itself once the plant's seat_input is settable by libcosim."""
+    plant runs with seat_input = velocity (set by the file's InitialValues; libcosim must see
+    the Integer parameter), integrating the chassis velocity into its seat displacement."""
     h, n = 1e-3, 1000
     path = osp.write_power_bond_osp(tmp_path / "pb", power_bond_fmu, plant_fmu, step=h)
     doc = etree.parse(str(path))
@@ -414,18 +410,18 @@ def test_power_bond_system_in_libcosim_equals_the_fmpy_master(power_bond_fmu, pl
     assert [[g.get("name") for g in c] for c in groups] == [
         ["seat_load_on_vehicle_z_down", "chassis_force"]]
     assert root.find(f"{{{OSS}}}Functions/{{{OSS}}}LinearTransformation").get("factor") == "-1.0"
-    velocity_mode = osp.libcosim_can_set(plant_fmu, "seat_input")
+    assert osp.libcosim_can_set(plant_fmu, "seat_input"), "libcosim cannot set seat_input"
+    assert osp.POWER_BOND_PARAMS["plant"]["seat_input"] == 2  # velocity
+    initial = {(iv.getparent().getparent().get("name"), iv.get("variable")): iv[0].get("value")
+               for iv in root.iter(f"{{{OSS}}}InitialValue")}
+    assert initial[("plant", "seat_input")] == "2", initial
     params = {k: dict(v) for k, v in osp.POWER_BOND_PARAMS.items()}
-    if velocity_mode:
-        params["plant"]["seat_input"] = 2
-        path = osp.write_power_bond_osp(tmp_path / "pb2", power_bond_fmu, plant_fmu, step=h,
-                                        params={"plant": {"seat_input": 2}})
     got = osp.run_libcosim(path, n, POWER_BOND_OBSERVE)
     fmus = {"plant": plant_fmu, "vehicle": power_bond_fmu}
     want = osp.run_jacobi(fmus, osp.POWER_BOND_CONNECTIONS, h, n, POWER_BOND_OBSERVE, params)
     errs = {o: rel_err(got[o], want[o]) for o in POWER_BOND_OBSERVE if np.max(np.abs(want[o])) > 0}
     worst = max(errs, key=errs.get)
-    mode = "velocity" if velocity_mode else "displacement_and_velocity (libcosim cannot set seat_input)"
+    mode = "velocity"
     print(f"\nplant ({mode}) <-> {POWER_BOND_ID}, libcosim OspSystemStructure vs fmpy master, "
           f"{n} steps of {h}: {errs[worst]:.2e} ({worst}); chassis velocity peak "
           f"{np.max(np.abs(want['vehicle.velocity'])):.4f} m/s")
@@ -434,4 +430,8 @@ def test_power_bond_system_in_libcosim_equals_the_fmpy_master(power_bond_fmu, pl
     # the occupant's weight (seat_load_includes_static) sets the chassis moving, two-way
     assert np.max(np.abs(want["vehicle.velocity"])) > 1e-3
     assert np.max(np.abs(want["plant.z1_dot"])) > 1e-4
+    # velocity mode: the seat displacement the body sees is the integral of -chassis velocity
+    # (rectangle rule of the held velocity, to round-off, in both masters)
+    seat_z = -np.cumsum(np.concatenate([[0.0], want["vehicle.velocity"][:-1]])) * h
+    assert np.max(np.abs(got["plant.seat_z_integrated"] - seat_z)) < 1e-9 * np.max(np.abs(seat_z))
     assert errs[worst] < 1e-9, errs

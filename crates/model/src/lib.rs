@@ -32,5 +32,5 @@ pub use nalgebra::Complex;
 pub use params::{
     parameter_index, Origin, ParamError, ParamInfo, Params, MIN_INERTIA, N_PARAMS, PARAMETERS,
 };
-pub use simulator::{PlantSimulator, SeatInput, N_SEAT_DISPLACEMENTS, SEAT_INPUT_ITEMS};
+pub use simulator::{PlantSimulator, SeatInput, N_SEAT_DISPLACEMENTS};
 pub use zoh::{SharedZohs, Zoh, ZohCache};

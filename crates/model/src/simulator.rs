@@ -156,20 +156,6 @@ impl Drop for Core {
 /// Number of seat displacements the simulator integrates (xs, zs, thetas).
 pub const N_SEAT_DISPLACEMENTS: usize = 3;
 
-/// Names and descriptions of the [`SeatInput`] items, in item order (item i is value i + 1 of
-/// the plant FMU's `seat_input` Enumeration).
-pub const SEAT_INPUT_ITEMS: &[(&str, &str)] = &[
-    (
-        "displacement_and_velocity",
-        "The seat displacements and velocities are inputs (seat_x .. seat_pitch_rate)",
-    ),
-    (
-        "velocity",
-        "Only the seat velocities are inputs (seat_vx, seat_vz, seat_pitch_rate); the plant \
-         integrates the displacements exactly for velocities held over each step",
-    ),
-];
-
 /// Where the body's seat displacements come from.
 ///
 /// In both modes the simulator integrates the seat velocities it is given into the seat
@@ -191,13 +177,15 @@ pub enum SeatInput {
 }
 
 impl SeatInput {
-    /// The mode of Enumeration item `value` (1-based, [`SEAT_INPUT_ITEMS`]).
-    pub fn from_item(value: f64) -> Result<SeatInput, String> {
+    /// The mode of the plant FMU's Integer parameter `seat_input`: 1 =
+    /// displacement_and_velocity, 2 = velocity (an Integer rather than an Enumeration because
+    /// libcosim 0.11, the OSP master, drops FMI 2.0 Enumeration variables).
+    pub fn from_code(value: f64) -> Result<SeatInput, String> {
         match value {
             1.0 => Ok(SeatInput::DisplacementAndVelocity),
             2.0 => Ok(SeatInput::Velocity),
             v => Err(format!(
-                "seat_input = {v} is not an item of SeatInput (1 = displacement_and_velocity, \
+                "seat_input = {v} is not a seat input mode (1 = displacement_and_velocity, \
                  2 = velocity)"
             )),
         }

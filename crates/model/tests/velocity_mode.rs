@@ -173,14 +173,14 @@ fn static_seat_loads_of_the_default_occupant() {
 }
 
 #[test]
-fn seat_input_items() {
+fn seat_input_codes() {
     assert_eq!(
-        SeatInput::from_item(1.0),
+        SeatInput::from_code(1.0),
         Ok(SeatInput::DisplacementAndVelocity)
     );
-    assert_eq!(SeatInput::from_item(2.0), Ok(SeatInput::Velocity));
+    assert_eq!(SeatInput::from_code(2.0), Ok(SeatInput::Velocity));
     for bad in [0.0, 3.0, 1.5, f64::NAN] {
-        let e = SeatInput::from_item(bad).expect_err("refused");
+        let e = SeatInput::from_code(bad).expect_err("refused");
         assert!(e.contains("seat_input"), "{e}");
     }
 }
