@@ -13,6 +13,9 @@ use seatvib_fmi2::{
 };
 use seatvib_model::{Complex, LinearModel, Params, N_PARAMS, PARAMETERS};
 
+mod saturation;
+use saturation::Branches;
+
 static POLE_MODE: EnumType = EnumType {
     name: "PoleMode",
     items: &[
@@ -119,6 +122,8 @@ pub struct Controller {
     /// partial derivatives of a clipped or disabled axis are 0).
     enabled: bool,
     clipped: [bool; 3],
+    /// ME: the saturation branches frozen between events (see [`saturation`]).
+    branches: Branches,
 }
 
 /// Unit of gain entry (row, column): actuator unit per state unit.
@@ -148,7 +153,7 @@ impl Controller {
         let x = seatvib_model::Vec10::from_column_slice(&values[v.states..v.states + 10]);
         let seat = nalgebra_vector3(&values[v.seat..v.seat + 3]);
         let (forces, clipped) = if enabled {
-            self.law.evaluate(&x, &seat)
+            self.branches.evaluate(&self.law, &x, &seat)
         } else {
             ([0.0; 3], [false; 3])
         };
@@ -159,6 +164,26 @@ impl Controller {
             values[v.saturated + i] = f64::from(u8::from(c));
         }
     }
+}
+
+/// The switch, the plant state and the seat displacement from the value array.
+fn inputs_of(
+    v: &ControllerVars,
+    values: &[f64],
+) -> (bool, seatvib_model::Vec10, nalgebra::Vector3<f64>) {
+    let x = seatvib_model::Vec10::from_column_slice(&values[v.states..v.states + 10]);
+    (
+        values[v.enabled] != 0.0,
+        x,
+        nalgebra_vector3(&values[v.seat..v.seat + 3]),
+    )
+}
+
+/// The law with the current (tunable) limits.
+fn with_limits(law: &ControlLaw, v: &ControllerVars, values: &[f64]) -> ControlLaw {
+    let mut limits = [0.0; 3];
+    limits.copy_from_slice(&values[v.limits..v.limits + 3]);
+    ControlLaw { limits, ..*law }
 }
 
 fn nalgebra_vector3(s: &[f64]) -> nalgebra::Vector3<f64> {
@@ -186,14 +211,26 @@ impl Model for Controller {
     };
 
     /// Model Exchange with no continuous states: the forces are a direct (static) function
-    /// of the inputs. The saturation is a documented non-smooth output: in ME the forces are
-    /// the clipped law at the current inputs (continuous, with a kink at |F| = limit) and the
-    /// `*_saturated` flags report the last evaluation; there are no event indicators.
+    /// of the inputs. In ME the saturation is a discrete state with one event indicator per
+    /// axis, z_i = limit_i - |unclipped u_i| ([`saturation`]): the branches and the
+    /// `*_saturated` flags change only in event mode.
     const CAPABILITIES: Capabilities = Capabilities {
         model_exchange: true,
         directional_derivatives: true,
+        event_indicators: saturation::N_INDICATORS,
         ..Capabilities::CO_SIMULATION
     };
+
+    fn event_indicators(&self, v: &ControllerVars, values: &[f64], _t: f64, z: &mut [f64]) {
+        let (enabled, x, seat) = inputs_of(v, values);
+        Branches::indicators(&with_limits(&self.law, v, values), enabled, &x, &seat, z);
+    }
+
+    fn update_discrete_states(&mut self, v: &ControllerVars, values: &[f64], _t: f64) {
+        let (enabled, x, seat) = inputs_of(v, values);
+        let law = with_limits(&self.law, v, values);
+        self.branches.update(&law, enabled, &x, &seat);
+    }
 
     /// d force / d input of the law u = -K (x - [T s; 0]) (T: x1 <- xs, z1 <- zs, theta1 and
     /// theta2 <- thetas), 0 on an axis that is clipped or when the controller is disabled.
@@ -429,6 +466,7 @@ impl Model for Controller {
             law,
             enabled: false,
             clipped: [false; 3],
+            branches: Branches::default(),
         };
         controller.calculate_outputs(v, values, 0.0);
         Ok(controller)
@@ -450,17 +488,14 @@ impl Model for Controller {
         Ok(())
     }
 
-    fn save_state(&self, _out: &mut Vec<u8>) {}
+    /// The only dynamic state is ME's saturation branches (none in CS).
+    fn save_state(&self, out: &mut Vec<u8>) {
+        self.branches.save(out);
+    }
 
     fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        if bytes.is_empty() {
-            Ok(())
-        } else {
-            Err(format!(
-                "the controller has no dynamic state, got {} bytes",
-                bytes.len()
-            ))
-        }
+        self.branches = Branches::load(bytes)?;
+        Ok(())
     }
 }
 

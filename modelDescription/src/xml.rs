@@ -95,7 +95,10 @@ pub fn render(desc: &Description, generation_date_and_time: &str) -> Result<Stri
         .add("generationTool", &crate::generation_tool())
         .add("generationDateAndTime", generation_date_and_time)
         .add("variableNamingConvention", "structured")
-        .add("numberOfEventIndicators", "0");
+        .add(
+            "numberOfEventIndicators",
+            &desc.capabilities.event_indicators.to_string(),
+        );
     let _ = writeln!(x, "<fmiModelDescription{}>", root.0);
 
     // Both interfaces' attributes come from the model's one Capabilities declaration, which

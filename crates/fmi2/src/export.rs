@@ -939,7 +939,7 @@ pub unsafe fn enter_mode<M: Model>(
     unsafe { with_instance::<M>(c, function, which, |_| Status::Ok) }
 }
 
-/// `fmi2NewDiscreteStates` (ME): no discrete states, no time events.
+/// `fmi2NewDiscreteStates` (ME): the model updates its discrete state; no time events.
 ///
 /// # Safety
 /// FMI 2.0 argument contract.
@@ -954,7 +954,7 @@ pub unsafe fn new_discrete_states<M: Model>(
                 return null_argument(inst, f, "fmi2eventInfo");
             }
             *info = fmi2EventInfo::default();
-            Status::Ok
+            inst.new_discrete_states()
         })
     }
 }
@@ -1055,7 +1055,7 @@ pub unsafe fn get_state_array<M: Model>(
                 StateArray::Derivatives => inst.get_derivatives(out),
                 StateArray::States => inst.get_continuous_states(out),
                 StateArray::Nominals => inst.get_nominals(out),
-                StateArray::EventIndicators => inst.get_event_indicators(out.len()),
+                StateArray::EventIndicators => inst.get_event_indicators(out),
             }
         })
     }

@@ -192,6 +192,8 @@ pub struct Table<M: Model> {
     checked_after_step: Vec<usize>,
     /// ME: number of continuous states.
     pub(crate) n_states: usize,
+    /// ME: number of event indicators (`numberOfEventIndicators`).
+    pub(crate) n_event_indicators: usize,
     /// Per value reference: the index of the continuous state it is, if any.
     state_index: Vec<Option<usize>>,
     /// Per value reference: the index of the state whose derivative it is, if any.
@@ -222,6 +224,7 @@ impl<M: Model> Table<M> {
         let derivative_index = index_of(&description.derivatives);
         Table {
             n_states: description.states.len(),
+            n_event_indicators: description.capabilities.event_indicators,
             state_index,
             derivative_index,
             slot,
@@ -575,6 +578,11 @@ impl<M: Model> Instance<M> {
     pub fn exit_initialization_mode(&mut self) -> Status {
         if let Err(status) = self.ensure_model("fmi2ExitInitializationMode") {
             return status;
+        }
+        if self.interface == Interface::ModelExchange {
+            // The discrete state from the inputs at the end of initialisation: ME leaves
+            // initialisation in event mode.
+            self.update_discrete_states();
         }
         self.refresh_outputs();
         self.log.event(&format!(
@@ -1020,13 +1028,20 @@ impl<M: Model> Instance<M> {
                 .error(&format!("{f}: the model was not built (internal error)"));
         };
         model.derivatives(&self.table.refs, &self.values, self.time, dx);
+        self.finite_result(f, "derivatives", dx)
+    }
+
+    /// `Ok` if every value `function` computed is finite; else the instance moves to the
+    /// Error state with a message naming `what`.
+    #[inline]
+    fn finite_result(&mut self, function: &str, what: &str, out: &[f64]) -> Status {
         // `v * 0` is 0 for a finite `v` and NaN otherwise: one branch-free pass decides.
-        if dx.iter().fold(0.0, |acc, &v| acc + v * 0.0) == 0.0 {
+        if out.iter().fold(0.0, |acc, &v| acc + v * 0.0) == 0.0 {
             return Status::Ok;
         }
         self.state = State::Error;
         self.log.error(&format!(
-            "{f}: the derivatives at t = {} are not finite (states or inputs far outside the \
+            "{function}: the {what} at t = {} are not finite (states or inputs far outside the \
              model's range?); the instance is in the Error state",
             self.time
         ))
@@ -1042,15 +1057,44 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    /// `fmi2GetEventIndicators`: this layer's models have none.
-    pub fn get_event_indicators(&self, n: usize) -> Status {
-        if n == 0 {
-            Status::Ok
-        } else {
-            self.log.error(&format!(
-                "fmi2GetEventIndicators: ni is {n}, this FMU has 0 event indicators \
-                 (numberOfEventIndicators)"
-            ))
+    /// `fmi2GetEventIndicators`: the model's indicators at the current time, states and
+    /// inputs (in initialization mode the model is built first). Does not allocate.
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Status {
+        let f = "fmi2GetEventIndicators";
+        if z.len() != self.table.n_event_indicators {
+            return self.log.error(&format!(
+                "{f}: ni is {}, this FMU has {} event indicators (numberOfEventIndicators)",
+                z.len(),
+                self.table.n_event_indicators
+            ));
+        }
+        if z.is_empty() {
+            return Status::Ok;
+        }
+        if let Err(status) = self.ensure_model(f) {
+            return status;
+        }
+        let Some(model) = self.model.as_ref() else {
+            return self
+                .log
+                .error(&format!("{f}: the model was not built (internal error)"));
+        };
+        model.event_indicators(&self.table.refs, &self.values, self.time, z);
+        self.finite_result(f, "event indicators", z)
+    }
+
+    /// `fmi2NewDiscreteStates`: the model updates its discrete state from the current time
+    /// and inputs ([`Model::update_discrete_states`]); the outputs follow. No time events, no
+    /// further iteration needed (the event info stays all false).
+    pub fn new_discrete_states(&mut self) -> Status {
+        self.update_discrete_states();
+        Status::Ok
+    }
+
+    fn update_discrete_states(&mut self) {
+        if let Some(model) = self.model.as_mut() {
+            model.update_discrete_states(&self.table.refs, &self.values, self.time);
+            self.outputs_stale = true;
         }
     }
 

@@ -55,6 +55,9 @@ pub struct Capabilities {
     pub max_output_derivative_order: u32,
     /// CS `canRunAsynchronuously` / `fmi2CancelStep` (steps complete synchronously here).
     pub can_cancel_step: bool,
+    /// ME `numberOfEventIndicators`: the length of [`Model::event_indicators`]; a model with
+    /// indicators keeps discrete state that changes only in [`Model::update_discrete_states`].
+    pub event_indicators: usize,
 }
 
 impl Capabilities {
@@ -65,6 +68,7 @@ impl Capabilities {
         can_interpolate_inputs: false,
         max_output_derivative_order: 0,
         can_cancel_step: false,
+        event_indicators: 0,
     };
 }
 
@@ -149,6 +153,20 @@ pub trait Model: Sized + Clone + Send + 'static {
     /// `values`, into `dx`. Must not allocate.
     fn derivatives(&self, _vars: &Self::Vars, _values: &[f64], _t: f64, _dx: &mut [f64]) {}
 
+    /// ME: the event indicators at time `t` with the current state and the inputs in `values`,
+    /// into `z` (length [`Capabilities::event_indicators`]). An event is due where one
+    /// changes sign; the master then calls `fmi2NewDiscreteStates`
+    /// ([`Model::update_discrete_states`]). Must not allocate.
+    fn event_indicators(&self, _vars: &Self::Vars, _values: &[f64], _t: f64, _z: &mut [f64]) {}
+
+    /// ME only (never called for a Co-Simulation instance): event mode, at the end of
+    /// `fmi2ExitInitializationMode` and in every `fmi2NewDiscreteStates`. Sets the model's
+    /// discrete state from the time `t` and the inputs in `values`; between two calls it stays
+    /// frozen, so the outputs and derivatives of continuous-time mode are smooth (FMI 2.0
+    /// section 3.1). The layer recomputes the outputs afterwards with
+    /// [`Model::calculate_outputs`]. The default (no discrete state) does nothing.
+    fn update_discrete_states(&mut self, _vars: &Self::Vars, _values: &[f64], _t: f64) {}
+
     /// The exact partial derivative d unknown / d known at the current point, or `None` when
     /// the unknown does not depend on the known (as declared in ModelStructure).
     fn partial(&self, _vars: &Self::Vars, _unknown: Unknown, _known: Known) -> Option<f64> {
@@ -203,7 +221,11 @@ pub fn describe_with_vars<M: Model>() -> (Description, M::Vars) {
     let vars = M::declare(&mut table);
     let variables = table.finish();
     let guid = crate::vars::guid(M::INFO.model_identifier, M::INFO.version, &variables);
-    let capabilities = M::CAPABILITIES;
+    let mut capabilities = M::CAPABILITIES;
+    if !capabilities.model_exchange {
+        // Event indicators are a Model Exchange notion.
+        capabilities.event_indicators = 0;
+    }
     let (states, derivatives) = if capabilities.model_exchange {
         (M::state_vars(&vars), M::derivative_vars(&vars))
     } else {
