@@ -1,6 +1,6 @@
 """The coupled system vehicle -> plant <-> controller, with the occupant's load back to the
-vehicle: a fixed-step fmpy master over three `seatvib.cosim.Slave` instances (the FMU paths,
-extraction, instances and fast ports are those of `seatvib.cosim`; the names those of
+vehicle: a fixed-step fmpy master over three `seatvib.fmu.Slave` instances (the FMU paths are
+those of `seatvib.cosim`, the loop itself is `seatvib.master.run_system`; the names those of
 `seatvib.interface`).
 
 Components and connections (the same as the SSP of `seatvib.ssp`)
@@ -83,22 +83,19 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import cosim
+from . import cosim, fmu, master
 from .cosim import Slave, plant_and_controller, vehicle_fmu
 from .interface import (
     ACTUATORS,
-    CONTROLLER_INPUTS,
     PLANT_OUTPUTS,
     SEAT_ACCELERATIONS,
     SEAT_LOADS,
     SEAT_MOTION,
     SEAT_PORT_UNITS,
     SEAT_POSITIONS,
-    STATES,
     STROKES,
 )
-
-SCHEMES = ("gauss-seidel", "jacobi")
+from .master import SCHEMES
 
 
 # ---- the seat port contract ------------------------------------------------------------------
@@ -118,21 +115,22 @@ class SeatPort:
     warnings: list[str] = field(default_factory=list)
 
 
-def check_seat_port(fmu) -> SeatPort:
-    """Checks that the FMU `fmu` implements the seat port: FMI 2.0 co-simulation; Real outputs
+def check_seat_port(fmu_path, interface: str = fmu.CO_SIMULATION) -> SeatPort:
+    """Checks that the FMU `fmu_path` implements the seat port for `interface` (the master's:
+    "CoSimulation", default, or "ModelExchange"): FMI 2.0 with that interface; Real outputs
     seat_x seat_z seat_pitch seat_vx seat_vz seat_pitch_rate; Real inputs seat_Fx seat_Fz seat_My;
     units as the plant's where the FMU declares units; the six seat-motion outputs without
     direct feedthrough from the load inputs (declared dependencies). An output whose
     dependencies are not declared at all is accepted with a warning (FMI 2.0 then means "may
     depend on every input"; the master never iterates, so such a vehicle is coupled with the
     loads of the start of the step). Raises SeatPortError listing every problem."""
-    md = cosim.model_description(fmu)
+    md = cosim.model_description(fmu_path)
     problems: list[str] = []
     warnings: list[str] = []
     if md.fmiVersion != "2.0":
         problems.append(f"FMI version {md.fmiVersion}, need 2.0")
-    if md.coSimulation is None:
-        problems.append("no co-simulation interface")
+    if interface not in fmu.interfaces(fmu_path):
+        problems.append(f"no {interface} interface")
     by_name = {v.name: v for v in md.modelVariables}
     outputs = [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
 
@@ -168,8 +166,8 @@ def check_seat_port(fmu) -> SeatPort:
             problems.append(f"{n} feeds through from the seat loads (declared dependencies): an "
                             "algebraic loop with the plant's seat loads")
     if problems:
-        raise SeatPortError(f"{fmu}: not a seat-port vehicle FMU: " + "; ".join(problems))
-    ident = md.coSimulation.modelIdentifier if md.coSimulation else "?"
+        raise SeatPortError(f"{fmu_path}: not a seat-port vehicle FMU: " + "; ".join(problems))
+    ident = fmu.model_identifier(fmu_path, interface)
     return SeatPort(ident, accelerations, outputs, warnings)
 
 
@@ -298,90 +296,10 @@ def simulate(vehicle="half", duration: float = 30.0, h: float = 1e-3, closed_loo
             meta["K"] = cosim.controller_gain(ctrl)
             meta["poles"] = cosim.controller_poles(ctrl)
 
-        v_seat = veh.port(SEAT_MOTION)
-        v_loads = veh.port(SEAT_LOADS)
-        v_all = veh.port(v_out_names)
-        p_seat = plant.port(SEAT_MOTION)
-        p_act = plant.port(ACTUATORS)
-        p_states = plant.port(STATES)
-        p_all = plant.port(PLANT_OUTPUTS)
-        if ctrl is not None:
-            c_in = ctrl.port(CONTROLLER_INPUTS)
-            c_out = ctrl.port(ACTUATORS)
-        cin = np.zeros(len(CONTROLLER_INPUTS))
-        u = np.zeros(3)
-        every = max(1, n // 50)
-
-        # consistent snapshot at t_0
-        s = veh.fetch(v_seat).copy()
-        plant.put(p_seat, s)
-        if ctrl is not None:
-            cin[:10] = plant.fetch(p_states)
-            cin[10:] = s[:3]
-            ctrl.put(c_in, cin)
-            u = ctrl.fetch(c_out).copy()
-        plant.put(p_act, u)
-        y = plant.fetch(p_all)
-        veh.put(v_loads, y[npl - 3:])
-        rows[0, iv:ip] = veh.fetch(v_all)
-        rows[0, ip:iu] = y
-        rows[0, iu:istroke] = u
-
-        if scheme == "gauss-seidel":
-            for k in range(n):
-                t = k * h
-                veh.step(t, h)                              # 1 vehicle step (L_k held)
-                s = veh.fetch(v_seat)                       #   s_{k+1}: states only
-                plant.put(p_seat, s)                        # 2 plant inputs s_{k+1}, u_k
-                plant.step(t, h)                            # 3 plant step
-                if ctrl is not None:
-                    ctrl.step(t, h)                         # 4 controller step (static law)
-                    cin[:10] = plant.fetch(p_states)        #   inputs x_{k+1}, ub_{k+1}
-                    cin[10:] = s[:3]
-                    ctrl.put(c_in, cin)
-                    u = ctrl.fetch(c_out)                   #   evaluate u_{k+1}
-                    plant.put(p_act, u)                     # 5 plant actuator inputs
-                y = plant.fetch(p_all)                      #   loads L_{k+1} (and all outputs)
-                veh.put(v_loads, y[npl - 3:])               #   -> vehicle seat-load inputs
-                r = rows[k + 1]
-                r[iv:ip] = veh.fetch(v_all)                 # 6 record t_{k+1}
-                r[ip:iu] = y
-                r[iu:istroke] = u
-                if progress is not None and (k + 1) % every == 0:
-                    progress((k + 1) / n)
-        else:
-            # Jacobi: each FMU steps from the outputs the others had after the previous step
-            # (read right after their doStep, before any new input is set), as libcosim, ecos
-            # and fmpy.ssp do. The recorded row k+1 holds those post-step outputs.
-            vs = rows[0, iv:ip][[v_out_names.index(m) for m in SEAT_MOTION]].copy()
-            xs_ = np.array([rows[0, ip + plant_idx[m]] for m in STATES])
-            loads = rows[0, ip + npl - 3:iu].copy()
-            uu = u.copy()
-            for k in range(n):
-                t = k * h
-                plant.put(p_seat, vs)
-                plant.put(p_act, uu)
-                veh.put(v_loads, loads)
-                if ctrl is not None:
-                    cin[:10] = xs_
-                    cin[10:] = vs[:3]
-                    ctrl.put(c_in, cin)
-                veh.step(t, h)
-                plant.step(t, h)
-                if ctrl is not None:
-                    ctrl.step(t, h)
-                r = rows[k + 1]
-                r[iv:ip] = veh.fetch(v_all)
-                y = plant.fetch(p_all)
-                r[ip:iu] = y
-                if ctrl is not None:
-                    uu = ctrl.fetch(c_out).copy()
-                r[iu:istroke] = uu
-                vs = veh.fetch(v_seat).copy()
-                xs_ = y[:10].copy()
-                loads = y[npl - 3:].copy()
-                if progress is not None and (k + 1) % every == 0:
-                    progress((k + 1) / n)
+        V, Y, U = master.run_system(veh, plant, ctrl, v_out_names, n, h, scheme, progress)
+        rows[:, iv:ip] = V
+        rows[:, ip:iu] = Y
+        rows[:, iu:istroke] = U
     finally:
         for sl in reversed(slaves):
             try:

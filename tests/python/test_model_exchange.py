@@ -8,17 +8,16 @@ reference A, B, and the output equations transcribed from SPEC (head and seat lo
 
 from __future__ import annotations
 
-from ctypes import c_double
-
 import numpy as np
 import pytest
 import scipy.linalg
 from scipy.integrate import solve_ivp
 
 import fmpy
-from fmpy.fmi2 import FMU2Model, FMU2Slave
+from fmpy.fmi2 import FMU2Slave
 
 from conftest import INPUTS, OUTPUTS, STATES
+from seatvib import fmu
 
 H = 1e-3
 
@@ -57,52 +56,22 @@ def test_fmpy_cvode_model_exchange_equals_the_exact_response(plant_fmu, referenc
     assert max(errs.values()) <= 1e-7, errs
 
 
-class _ME:
-    """A direct fmpy FMU2Model instance in continuous-time mode."""
+def _ME(unzipdir: str, parameters: dict | None = None) -> fmu.MEInstance:
+    """A seatvib.fmu Model Exchange instance of the plant in continuous-time mode, with the
+    Real start values `parameters` (kept as `.parameters`) and the value references of its
+    inputs (`.in_vr`)."""
+    me = fmu.open_instance(unzipdir, "me", fmu.MODEL_EXCHANGE).start(parameters)
+    me.parameters = dict(parameters or {})
+    me.in_vr = me.vrs(INPUTS)
+    return me
 
-    def __init__(self, unzipdir: str, md, parameters: dict | None = None):
-        self.md = md
-        self.parameters = dict(parameters or {})
-        self.fmu = FMU2Model(
-            guid=md.guid,
-            unzipDirectory=unzipdir,
-            modelIdentifier=md.modelExchange.modelIdentifier,
-            instanceName="me",
-        )
-        self.fmu.instantiate()
-        self.fmu.setupExperiment(startTime=0.0)
-        vr = {v.name: v.valueReference for v in md.modelVariables}
-        for name, value in (parameters or {}).items():
-            self.fmu.setReal([vr[name]], [value])
-        self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
-        self.fmu.newDiscreteStates()
-        self.fmu.enterContinuousTimeMode()
-        self.vr = vr
-        self.in_vr = [vr[n] for n in INPUTS]
-        self.nx = len(md.derivatives)
 
-    def set_states(self, x):
-        self.fmu.setContinuousStates((c_double * self.nx)(*x), self.nx)
-
-    def states(self) -> np.ndarray:
-        buf = (c_double * self.nx)()
-        self.fmu.getContinuousStates(buf, self.nx)
-        return np.array(buf)
-
-    def derivatives(self) -> np.ndarray:
-        buf = (c_double * self.nx)()
-        self.fmu.getDerivatives(buf, self.nx)
-        return np.array(buf)
-
-    def rhs(self, t, x):
-        self.fmu.setTime(t)
-        self.set_states(x)
-        return self.derivatives()
-
-    def close(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
+def _rhs(me: fmu.MEInstance):
+    def rhs(t, x):
+        me.set_time(t)
+        me.set_states(x)
+        return me.derivatives()
+    return rhs
 
 
 def test_cs_and_me_agree_with_held_inputs(plant_dir, plant_md):
@@ -121,7 +90,7 @@ def test_cs_and_me_agree_with_held_inputs(plant_dir, plant_md):
     cs.setupExperiment(startTime=0.0)
     cs.enterInitializationMode()
     cs.exitInitializationMode()
-    me = _ME(plant_dir, md)
+    me = _ME(plant_dir)
     state_vr = [vr[s] for s in STATES]
     x = me.states()
     worst = 0.0
@@ -130,12 +99,12 @@ def test_cs_and_me_agree_with_held_inputs(plant_dir, plant_md):
         cs.setReal([vr[n] for n in INPUTS], list(v))
         cs.doStep(i * H, H)
         me.fmu.setReal(me.in_vr, list(v))
-        sol = solve_ivp(me.rhs, (i * H, (i + 1) * H), x, method="DOP853", rtol=1e-12, atol=1e-15)
+        sol = solve_ivp(_rhs(me), (i * H, (i + 1) * H), x, method="DOP853", rtol=1e-12, atol=1e-15)
         x = sol.y[:, -1]
         x_cs = np.array(cs.getReal(state_vr))
         worst = max(worst, float(np.max(np.abs(x - x_cs))))
         scale = max(scale, float(np.max(np.abs(x_cs))))
-    me.close()
+    me.free()
     cs.terminate()
     cs.freeInstance()
     print(f"CS vs ME over {len(V)} held steps: max |dx| = {worst:.3e}, relative {worst / scale:.3e}")
@@ -187,12 +156,12 @@ HEAD_POINTS = [{}, {"head_point_x": 0.08, "head_point_z": -0.05}]
 
 @pytest.fixture(params=HEAD_POINTS, ids=["head-at-G2", "head-point-offset"])
 def me_plant(request, plant_dir, plant_md):
-    me = _ME(plant_dir, plant_md, request.param)
+    me = _ME(plant_dir, request.param)
     rng = np.random.default_rng(3)
     me.set_states(rng.standard_normal(10) * 1e-2)
     me.fmu.setReal(me.in_vr, list(rng.standard_normal(9) * 1e-2))
     yield me
-    me.close()
+    me.free()
 
 
 def test_directional_derivatives_equal_the_reference_matrices(me_plant, plant_md, reference):

@@ -64,7 +64,7 @@ def half_car_matrices(p):
 
 def _setup(tmp_path, start):
     me = _ME(HC, tmp_path, start)
-    p = {n: me.start(n) for n in HC_PARAMS}
+    p = {n: me.start_value(n) for n in HC_PARAMS}
     return me, p
 
 
@@ -133,7 +133,7 @@ def test_half_car_derivatives_and_jacobian_equal_the_equations(tmp_path, offsets
             assert np.allclose(got_c, c, rtol=1e-12, atol=1e-15 * np.max(np.abs(c))), (name, got_c, c)
             assert np.allclose(got_d, d, rtol=1e-12, atol=0), (name, got_d, d)
     finally:
-        me.close()
+        me.free()
 
 
 def test_half_car_directional_derivatives_follow_model_structure_and_finite_differences(tmp_path):
@@ -182,14 +182,14 @@ def test_half_car_directional_derivatives_follow_model_structure_and_finite_diff
               f"{zeros} undeclared pairs exactly 0")
         assert pairs > 80 and zeros > 50 and worst < 1e-6
     finally:
-        me.close()
+        me.free()
 
 
 def test_half_car_built_in_road_is_a_function_of_time_with_the_rear_delay(tmp_path):
     me, p = _setup(tmp_path, {"road_mode": 2})  # sine road
     try:
         delay = me.fmu.getReal([me.vr["rear_wheel_delay"]])[0]
-        assert abs(delay - (p["front_axle_to_cg"] + p["rear_axle_to_cg"]) / me.start("speed")) < 1e-15
+        assert abs(delay - (p["front_axle_to_cg"] + p["rear_axle_to_cg"]) / me.start_value("speed")) < 1e-15
         A, B = half_car_matrices(p)
         rng = np.random.default_rng(2)
         x = rng.normal(size=8) * 1e-3
@@ -214,7 +214,7 @@ def test_half_car_built_in_road_is_a_function_of_time_with_the_rear_delay(tmp_pa
         ders = [d.variable.valueReference for d in me.md.derivatives]
         assert me.fmu.getDirectionalDerivative(ders, [me.vr["road_z"]], [1.0]) == [0.0] * 8
     finally:
-        me.close()
+        me.free()
 
 
 @pytest.mark.parametrize("mode", [2, 3])  # sine, half-cosine bump (front then rear)

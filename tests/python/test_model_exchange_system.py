@@ -1,118 +1,45 @@
 """A monolithic Model Exchange run of QuarterCarSeat + SeatedBody5DOF + PolePlacementController
-with a small ME master of our own (fixed-step RK4 over the three FMUs' fmi2GetDerivatives, all
-couplings resolved at every stage) against seatvib.monolithic, next to the co-simulation
+with the package's ME master (seatvib.master.SeatSystemME: fixed-step RK4 over the three FMUs'
+fmi2GetDerivatives, all couplings resolved at every stage) against seatvib.monolithic, next to the co-simulation
 (Gauss-Seidel) error, which is first order in h (issue 12)."""
 
 from __future__ import annotations
 
-from ctypes import c_double
-
 import numpy as np
 import pytest
 
-import fmpy
-from fmpy.fmi2 import FMU2Model
-
 from conftest import rel_err, require_fmu
-from seatvib import monolithic, system
+from seatvib import fmu, master, monolithic, system
+from seatvib.interface import ACTUATORS as FORCES
 from test_system import BUMP, CHANNELS, CONVERGENCE_T
 
-SEAT = ["seat_x", "seat_z", "seat_pitch", "seat_vx", "seat_vz", "seat_pitch_rate"]
-LOADS = ["seat_Fx", "seat_Fz", "seat_My"]
-FORCES = ["Fx", "Fz", "My"]
-PLANT_STATES = ["x1", "z1", "theta1", "theta2", "s3", "x1_dot", "z1_dot", "theta1_dot",
-                "theta2_dot", "s3_dot"]
 
-
-class _Model:
-    def __init__(self, model_id, tmp_path, start=None):
-        path = require_fmu(model_id)
-        self.md = fmpy.read_model_description(str(path))
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        unzip = fmpy.extract(str(path), str(tmp_path / model_id))
-        self.fmu = FMU2Model(guid=self.md.guid, unzipDirectory=unzip,
-                             modelIdentifier=self.md.modelExchange.modelIdentifier, instanceName=model_id)
-        self.fmu.instantiate()
-        self.fmu.setupExperiment(startTime=0.0)
-        self.fmu.enterInitializationMode()
-        for name, value in (start or {}).items():
-            v = next(v for v in self.md.modelVariables if v.name == name)
-            (self.fmu.setReal if v.type == "Real" else self.fmu.setInteger)([v.valueReference], [value])
-        self.fmu.exitInitializationMode()
-        self.fmu.newDiscreteStates()
-        self.fmu.enterContinuousTimeMode()
-        self.nx = len(self.md.derivatives)
-        self.buf = (c_double * max(self.nx, 1))()
-
-    def get(self, names):
-        return self.fmu.getReal([self.vr[n] for n in names])
-
-    def set(self, names, values):
-        self.fmu.setReal([self.vr[n] for n in names], list(values))
-
-    def states(self):
-        self.fmu.getContinuousStates(self.buf, self.nx)
-        return np.array(self.buf[: self.nx])
-
-    def set_states(self, x):
-        self.fmu.setContinuousStates((c_double * self.nx)(*x), self.nx)
-
-    def derivatives(self):
-        self.fmu.getDerivatives(self.buf, self.nx)
-        return np.array(self.buf[: self.nx])
-
-
-def me_run(tmp_path, h, t_end):
-    veh = _Model("QuarterCarSeat", tmp_path, BUMP)
-    plant = _Model("SeatedBody5DOF", tmp_path)
-    ctrl = _Model("PolePlacementController", tmp_path)
-    nv = veh.nx
-
-    def couple(t, X):
-        for m in (veh, plant, ctrl):
-            m.fmu.setTime(t)
-        veh.set_states(X[:nv])
-        plant.set_states(X[nv:])
-        seat = veh.get(SEAT)  # states only: no dependency on the loads
-        plant.set(SEAT, seat)
-        ctrl.set(PLANT_STATES, plant.get(PLANT_STATES))
-        ctrl.set(["seat_x", "seat_z", "seat_pitch"], seat[:3])
-        plant.set(FORCES, ctrl.get(FORCES))
-        veh.set(LOADS, plant.get(LOADS))
-
-    def rhs(t, X):
-        couple(t, X)
-        return np.concatenate([veh.derivatives(), plant.derivatives()])
-
-    names = ["seat_z", "seat_vz", "sprung_z"]
-    X = np.concatenate([veh.states(), plant.states()])
+def me_run(h, t_end):
+    """The three FMUs as seatvib.fmu ME instances coupled by seatvib.master.SeatSystemME (every
+    coupling resolved at every RK4 stage), recording CHANNELS at t_k = k h."""
+    opened = [fmu.open_instance(require_fmu(m), name, fmu.MODEL_EXCHANGE)
+              for m, name in (("QuarterCarSeat", "vehicle"), ("SeatedBody5DOF", "plant"),
+                              ("PolePlacementController", "controller"))]
+    veh, plant, ctrl = opened
     n = int(round(t_end / h))
-    out = {k: [] for k in CHANNELS}
-    t_grid = np.arange(n + 1) * h
+    out = {k: np.empty(n + 1) for k in CHANNELS}
+    by_instance = [(veh, ["seat_z", "seat_vz", "sprung_z"]), (ctrl, FORCES)]
+    by_instance.append((plant, [c for c in CHANNELS if not any(c in names for _, names in by_instance)]))
 
-    def record(t, X):
-        couple(t, X)
-        for k, v in zip(names, veh.get(names)):
-            out[k].append(v)
-        pn = [c for c in CHANNELS if c not in names and c not in FORCES]
-        for k, v in zip(pn, plant.get(pn)):
-            out[k].append(v)
-        for k, v in zip(FORCES, ctrl.get(FORCES)):
-            out[k].append(v)
+    def record(k, t, X):
+        for inst, names in by_instance:
+            for name, v in zip(names, inst.get(names)):
+                out[name][k] = v
 
-    record(0.0, X)
-    for i in range(n):
-        t = i * h
-        k1 = rhs(t, X)
-        k2 = rhs(t + h / 2, X + h / 2 * k1)
-        k3 = rhs(t + h / 2, X + h / 2 * k2)
-        k4 = rhs(t + h, X + h * k3)
-        X = X + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-        record(t + h, X)
-    for m in (veh, plant, ctrl):
-        m.fmu.terminate()
-        m.fmu.freeInstance()
-    return t_grid, {k: np.array(v) for k, v in out.items()}
+    try:
+        veh.start(BUMP)
+        plant.start()
+        ctrl.start()
+        master.SeatSystemME(veh, plant, ctrl).run(h, n, record)
+    finally:
+        for m in reversed(opened):
+            m.free()
+    return np.arange(n + 1) * h, out
 
 
 @pytest.mark.timeout(300)
@@ -127,7 +54,7 @@ def test_monolithic_me_run_has_no_coupling_error_unlike_co_simulation(tmp_path):
                              scheme="gauss-seidel")
         s = monolithic.sample(ref, cs.t)
         cs_err = max(rel_err(cs[n], s[n]) for n in CHANNELS)
-        t, me = me_run(tmp_path, h, CONVERGENCE_T)
+        t, me = me_run(h, CONVERGENCE_T)
         s = monolithic.sample(ref, t)
         me_err = max(rel_err(me[n], s[n]) for n in CHANNELS)
         rows.append((h, cs_err, me_err))

@@ -8,66 +8,23 @@ finite differences through the FMU, and 0 where ModelStructure declares no depen
 
 from __future__ import annotations
 
-from ctypes import c_double
-
 import numpy as np
 import pytest
 
 import fmpy
-from fmpy.fmi2 import FMU2Model
 from fmpy.validation import validate_fmu
 
 from conftest import require_fmu
+from seatvib import fmu
 
 QC = "QuarterCarSeat"
 CTRL = "PolePlacementController"
 
 
-class _ME:
-    """An fmpy FMU2Model instance in continuous-time mode, with optional start values."""
-
-    def __init__(self, model_id: str, tmp_path, start: dict | None = None):
-        path = require_fmu(model_id)
-        self.md = fmpy.read_model_description(str(path))
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.var = {v.name: v for v in self.md.modelVariables}
-        unzip = fmpy.extract(str(path), str(tmp_path / model_id))
-        self.fmu = FMU2Model(guid=self.md.guid, unzipDirectory=unzip,
-                             modelIdentifier=self.md.modelExchange.modelIdentifier,
-                             instanceName="me")
-        self.fmu.instantiate()
-        self.fmu.setupExperiment(startTime=0.0)
-        self.fmu.enterInitializationMode()
-        for name, value in (start or {}).items():
-            v = self.var[name]
-            if v.type == "Real":
-                self.fmu.setReal([v.valueReference], [value])
-            else:
-                self.fmu.setInteger([v.valueReference], [int(value)])
-        self.fmu.exitInitializationMode()
-        self.fmu.newDiscreteStates()
-        self.fmu.enterContinuousTimeMode()
-        self.nx = len(self.md.derivatives)
-
-    def set_states(self, x):
-        self.fmu.setContinuousStates((c_double * self.nx)(*x), self.nx)
-
-    def states(self):
-        buf = (c_double * self.nx)()
-        self.fmu.getContinuousStates(buf, self.nx)
-        return np.array(buf)
-
-    def derivatives(self):
-        buf = (c_double * self.nx)()
-        self.fmu.getDerivatives(buf, self.nx)
-        return np.array(buf)
-
-    def start(self, name):
-        return float(self.var[name].start)
-
-    def close(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
+def _ME(model_id: str, tmp_path=None, start: dict | None = None) -> fmu.MEInstance:
+    """A seatvib.fmu Model Exchange instance of `model_id`, started with the start values
+    `start` (it is in continuous-time mode)."""
+    return fmu.open_instance(require_fmu(model_id), "me", fmu.MODEL_EXCHANGE).start(start)
 
 
 def quarter_car_matrices(p):
@@ -116,7 +73,7 @@ def test_both_interfaces_declared(model_id):
 def test_quarter_car_derivatives_and_jacobian_equal_the_equations(tmp_path):
     me = _ME(QC, tmp_path, {"road_mode": 4})  # external road: road_z is an input
     try:
-        p = {n: me.start(n) for n in QC_PARAMS}
+        p = {n: me.start_value(n) for n in QC_PARAMS}
         A, B = quarter_car_matrices(p)
         states = [d.variable.derivative.valueReference for d in me.md.derivatives]
         ders = [d.variable.valueReference for d in me.md.derivatives]
@@ -149,7 +106,7 @@ def test_quarter_car_derivatives_and_jacobian_equal_the_equations(tmp_path):
             assert np.allclose(got_c, c, rtol=1e-12, atol=0), (name, got_c, c)
             assert np.allclose(got_d, d, rtol=1e-12, atol=0), (name, got_d, d)
     finally:
-        me.close()
+        me.free()
 
 
 def _structure(md):
@@ -213,7 +170,7 @@ def test_directional_derivatives_follow_model_structure_and_finite_differences(m
               f"{zeros} undeclared pairs exactly 0")
         assert pairs > 0 and worst < 1e-6
     finally:
-        me.close()
+        me.free()
 
 
 def test_controller_jacobian_is_the_gain(tmp_path):
@@ -230,7 +187,7 @@ def test_controller_jacobian_is_the_gain(tmp_path):
         ref = np.hstack([-K, K @ T])
         assert np.max(np.abs(J - ref)) <= 1e-12 * np.max(np.abs(K))
     finally:
-        me.close()
+        me.free()
 
 
 def test_fmpy_simulates_quarter_car_and_controller_as_model_exchange():

@@ -1,0 +1,359 @@
+"""Opening an FMU instance, for any interface the FMU declares: the one place that knows fmpy's
+FMI classes and the FMI C symbols (the master loops of `seatvib.master` and the rest of the
+package work on the instances made here).
+
+* `open_instance(fmu, name, interface)`: dispatches on the modelDescription's ``fmiVersion`` and
+  the interface. FMI 2.0 Co-Simulation -> `Slave` (fmpy ``FMU2Slave``: ``step``), FMI 2.0 Model
+  Exchange -> `MEInstance` (fmpy ``FMU2Model``: time, continuous states, derivatives, event
+  indicators, the event-mode calls). FMI 3.0 raises NotImplementedError for now (the dispatch
+  is where an ``FMU3Slave`` / ``FMU3Model`` wrapper goes).
+* Both share `FmuInstance`: the lifecycle (``instantiate``, ``initialize``, ``start``, ``free``,
+  a context manager), values by name with their FMI types (``set``, ``get``, ``set_values``) and
+  fast access through preallocated ctypes `Port` arrays (``put``, ``fetch``: fmi2SetReal /
+  fmi2GetReal straight on the arrays, the calls fmpy's setReal/getReal make without rebuilding
+  the arrays every step).
+
+FMU files are extracted once per process into a temporary folder (removed at exit), so Dask
+workers each extract their own copy; every class also accepts an already extracted folder.
+"""
+
+from __future__ import annotations
+
+import atexit
+import ctypes
+import os
+import shutil
+import tempfile
+import threading
+from pathlib import Path
+
+import numpy as np
+
+import fmpy
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Model, FMU2Slave
+
+FMI2_WARNING = 1
+BUILD_HINT = "build and package the FMUs first: bash scripts/build_fmus.sh"
+CO_SIMULATION = "CoSimulation"
+MODEL_EXCHANGE = "ModelExchange"
+INTERFACES = (CO_SIMULATION, MODEL_EXCHANGE)
+
+# ---- extraction (once per process) ----------------------------------------------------------
+
+_lock = threading.Lock()
+_extracted: dict[tuple, str] = {}
+_descriptions: dict[str, object] = {}
+_tmp_root: list[str] = []
+
+
+def _cleanup():
+    for d in _tmp_root:
+        shutil.rmtree(d, ignore_errors=True)
+
+
+def extracted(fmu) -> str:
+    """The folder the FMU `fmu` (a .fmu file or an extracted folder) is unpacked in."""
+    path = Path(fmu).resolve()
+    if path.is_dir():
+        return str(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"{path} not found ({BUILD_HINT})")
+    st = path.stat()
+    key = (str(path), st.st_mtime_ns, st.st_size, os.getpid())
+    with _lock:
+        if key not in _extracted:
+            if not _tmp_root or not os.path.isdir(_tmp_root[0]):
+                _tmp_root[:] = [tempfile.mkdtemp(prefix=f"seatvib-fmus-{os.getpid()}-")]
+                atexit.register(_cleanup)
+            target = tempfile.mkdtemp(prefix=path.stem + "-", dir=_tmp_root[0])
+            _extracted[key] = fmpy.extract(str(path), unzipdir=target)
+        return _extracted[key]
+
+
+def model_description(fmu):
+    d = extracted(fmu)
+    with _lock:
+        if d not in _descriptions:
+            _descriptions[d] = fmpy.read_model_description(d)
+        return _descriptions[d]
+
+
+def variable_unit(v) -> str | None:
+    """The unit of a model variable (fmpy ScalarVariable): its own, else its declared type's."""
+    unit = getattr(v, "unit", None)
+    if unit is None and getattr(v, "declaredType", None) is not None:
+        unit = getattr(v.declaredType, "unit", None)
+    return unit
+
+
+def start_values(fmu, causality: str = "parameter") -> dict[str, float]:
+    """Start values of the FMU's variables of the given causality (default: its parameters), as
+    numbers: Real, Integer and Enumeration as floats, Boolean as 1.0 / 0.0."""
+    out = {}
+    for v in model_description(fmu).modelVariables:
+        if v.causality != causality or v.start is None:
+            continue
+        if v.type == "Boolean":
+            out[v.name] = float(str(v.start).lower() in ("true", "1"))
+        elif v.type in ("Real", "Integer", "Enumeration"):
+            out[v.name] = float(v.start)
+    return out
+
+
+def interfaces(fmu) -> list[str]:
+    """The interfaces the FMU declares ("CoSimulation", "ModelExchange")."""
+    md = model_description(fmu)
+    return [name for name, element in ((CO_SIMULATION, md.coSimulation), (MODEL_EXCHANGE, md.modelExchange))
+            if element is not None]
+
+
+def model_identifier(fmu, interface: str | None = None) -> str:
+    """The modelIdentifier of `interface` (default: the first one the FMU declares)."""
+    md = model_description(fmu)
+    element = {CO_SIMULATION: md.coSimulation, MODEL_EXCHANGE: md.modelExchange}
+    for name in ([interface] if interface else INTERFACES):
+        if element.get(name) is not None:
+            return element[name].modelIdentifier
+    raise ValueError(f"{fmu}: no {interface or 'FMI'} interface declared")
+
+
+# ---- one instance ---------------------------------------------------------------------------
+
+
+class Port:
+    """Preallocated value references and values for a fixed list of Real variables."""
+
+    def __init__(self, instance: "FmuInstance", names):
+        self.names = list(names)
+        n = len(self.names)
+        self.n = n
+        self.vr = (ctypes.c_uint * n)(*instance.vrs(self.names))
+        self.val = (ctypes.c_double * n)()
+        self.array = np.ctypeslib.as_array(self.val)
+
+
+class FmuInstance:
+    """One FMI 2.0 instance (an fmpy FMU2Slave or FMU2Model) with name-based and fast access;
+    see the module docstring. Made by `open_instance` or the subclasses directly.
+
+    `fmu`: a .fmu file or an extracted folder. `callbacks`, `logging_on`: passed to fmpy's
+    instantiate (default: fmpy's logger, FMU logging off). `free` terminates the instance first
+    unless `terminate_on_free` is false (a master that drives the state machine itself)."""
+
+    terminate_on_free = True
+    interface = CO_SIMULATION
+    _fmpy_class = FMU2Slave
+
+    def __init__(self, fmu, name: str = "instance", callbacks=None, logging_on: bool = False):
+        self.unzipdir = extracted(fmu)
+        self.md = model_description(fmu)
+        self.name = name
+        self.callbacks = callbacks
+        self.logging_on = logging_on
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.type = {v.name: v.type for v in self.md.modelVariables}
+        self.fmu = self._fmpy_class(
+            guid=self.md.guid,
+            unzipDirectory=self.unzipdir,
+            modelIdentifier=model_identifier(fmu, self.interface),
+            instanceName=name,
+        )
+        fn = self.fmu._functions
+        self._set = fn["fmi2SetReal"]
+        self._get = fn["fmi2GetReal"]
+        self.instantiated = False
+        self.freed = False
+
+    # lifecycle
+    def instantiate(self) -> "FmuInstance":
+        self.fmu.instantiate(callbacks=self.callbacks, loggingOn=self.logging_on)
+        self.instantiated = True
+        return self
+
+    def initialize(self, params: dict | None = None, t0: float = 0.0) -> "FmuInstance":
+        """setupExperiment(t0), enterInitializationMode, the start values `params` (by name, any
+        type), exitInitializationMode."""
+        self.fmu.setupExperiment(startTime=t0)
+        self.fmu.enterInitializationMode()
+        if params:
+            self.set_values(params)
+        self.fmu.exitInitializationMode()
+        return self
+
+    def start(self, params: dict | None = None, t0: float = 0.0) -> "FmuInstance":
+        return self.instantiate().initialize(params, t0)
+
+    def free(self):
+        if self.freed:
+            return
+        self.freed = True
+        if self.instantiated and self.fmu.component is not None:
+            try:
+                if self.terminate_on_free:
+                    self.fmu.terminate()
+            finally:
+                self.fmu.freeInstance()  # also unloads (dlclose) this instance's library handle
+        else:
+            self.fmu.freeLibrary()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        try:
+            self.free()
+        except Exception:  # noqa: BLE001 - never mask the original error
+            if exc[0] is None:
+                raise
+
+    # values by name
+    def vrs(self, names) -> list[int]:
+        return [self.vr[n] for n in names]
+
+    def start_value(self, name: str) -> float:
+        """The modelDescription start value of `name` as a number."""
+        v = next(v for v in self.md.modelVariables if v.name == name)
+        return float(v.start)
+
+    def set(self, names, values):
+        """Sets variables by name with their FMI type: one fmi2SetReal for all the Reals (then
+        one fmi2SetBoolean, one fmi2SetInteger for Integers and Enumerations)."""
+        typed: dict[str, tuple[list, list]] = {"Real": ([], []), "Boolean": ([], []), "Integer": ([], [])}
+        for name, value in zip(names, values):
+            kind = self.type[name]
+            kind = "Integer" if kind == "Enumeration" else kind
+            if kind not in typed:
+                raise TypeError(f"{self.name}: {name} is a {kind} variable, not settable here")
+            typed[kind][0].append(self.vr[name])
+            typed[kind][1].append(value)
+        vr, v = typed["Real"]
+        if vr:
+            self.fmu.setReal(vr, [float(x) for x in v])
+        vr, v = typed["Boolean"]
+        if vr:
+            self.fmu.setBoolean(vr, [bool(x) for x in v])
+        vr, v = typed["Integer"]
+        if vr:
+            self.fmu.setInteger(vr, [int(x) for x in v])
+
+    def set_values(self, values: dict):
+        self.set(list(values), list(values.values()))
+
+    def get(self, names) -> np.ndarray:
+        return np.array(self.fmu.getReal(self.vrs(names)), dtype=float)
+
+    # fast access through preallocated ports
+    def port(self, names) -> Port:
+        return Port(self, names)
+
+    def put(self, port: Port, values):
+        port.array[:] = values
+        st = self._set(self.fmu.component, port.vr, port.n, port.val)
+        if st > FMI2_WARNING:
+            raise FMICallException(function="fmi2SetReal", status=st)
+
+    def fetch(self, port: Port) -> np.ndarray:
+        st = self._get(self.fmu.component, port.vr, port.n, port.val)
+        if st > FMI2_WARNING:
+            raise FMICallException(function="fmi2GetReal", status=st)
+        return port.array
+
+
+class Slave(FmuInstance):
+    """An FMI 2.0 Co-Simulation instance (fmpy FMU2Slave): `step` is fmi2DoStep."""
+
+    def __init__(self, fmu, name: str = "instance", callbacks=None, logging_on: bool = False):
+        super().__init__(fmu, name, callbacks, logging_on)
+        self._step = self.fmu._functions["fmi2DoStep"]
+
+    def step(self, t: float, h: float):
+        st = self._step(self.fmu.component, t, h, 1)
+        if st > FMI2_WARNING:
+            raise FMICallException(function="fmi2DoStep", status=st)
+
+
+class MEInstance(FmuInstance):
+    """An FMI 2.0 Model Exchange instance (fmpy FMU2Model). `initialize` ends in continuous-time
+    mode (after the initial event iteration); the master integrates the `nx` states and watches
+    the `nz` event indicators, and handles an event with `event_update(t)`."""
+
+    interface = MODEL_EXCHANGE
+    _fmpy_class = FMU2Model
+
+    def __init__(self, fmu, name: str = "instance", callbacks=None, logging_on: bool = False):
+        super().__init__(fmu, name, callbacks, logging_on)
+        self.nx = len(self.md.derivatives)
+        self.nz = int(self.md.numberOfEventIndicators or 0)
+        self._x = (ctypes.c_double * max(self.nx, 1))()
+        self._z = (ctypes.c_double * max(self.nz, 1))()
+
+    def initialize(self, params: dict | None = None, t0: float = 0.0) -> "MEInstance":
+        super().initialize(params, t0)
+        self.new_discrete_states()
+        self.fmu.enterContinuousTimeMode()
+        return self
+
+    def set_time(self, t: float):
+        self.fmu.setTime(t)
+
+    def states(self) -> np.ndarray:
+        self.fmu.getContinuousStates(self._x, self.nx)
+        return np.array(self._x[: self.nx])
+
+    def set_states(self, x):
+        self.fmu.setContinuousStates((ctypes.c_double * self.nx)(*x), self.nx)
+
+    def derivatives(self) -> np.ndarray:
+        self.fmu.getDerivatives(self._x, self.nx)
+        return np.array(self._x[: self.nx])
+
+    def event_indicators(self) -> np.ndarray:
+        self.fmu.getEventIndicators(self._z, self.nz)
+        return np.array(self._z[: self.nz])
+
+    def new_discrete_states(self):
+        """fmi2NewDiscreteStates until no further iteration is needed."""
+        while True:
+            needed, terminate, *_ = self.fmu.newDiscreteStates()
+            if terminate:
+                raise RuntimeError(f"{self.name}: the FMU requested termination at an event")
+            if not needed:
+                return
+
+    def enter_event_mode(self):
+        self.fmu.enterEventMode()
+
+    def enter_continuous_time_mode(self):
+        self.fmu.enterContinuousTimeMode()
+
+    def completed_integrator_step(self) -> bool:
+        """fmi2CompletedIntegratorStep; True if the FMU asks for an event."""
+        enter_event_mode, terminate = self.fmu.completedIntegratorStep()
+        if terminate:
+            raise RuntimeError(f"{self.name}: the FMU requested termination")
+        return bool(enter_event_mode)
+
+
+def open_instance(fmu, name: str = "instance", interface: str = CO_SIMULATION, callbacks=None,
+                  logging_on: bool = False) -> FmuInstance:
+    """An instance of `fmu` for `interface` ("CoSimulation" or "ModelExchange"), not yet
+    instantiated (call ``start`` or ``instantiate`` + ``initialize``). Dispatches on the FMU's
+    fmiVersion; refuses an interface the FMU does not declare."""
+    if interface not in INTERFACES:
+        raise ValueError(f"interface must be one of {INTERFACES}, got {interface!r}")
+    md = model_description(fmu)
+    if md.fmiVersion.startswith("3."):
+        raise NotImplementedError(f"{fmu}: FMI {md.fmiVersion} instances are not supported yet "
+                                  "(the seatvib FMUs are FMI 2.0)")
+    if md.fmiVersion != "2.0":
+        raise ValueError(f"{fmu}: FMI version {md.fmiVersion}, need 2.0")
+    if interface not in interfaces(fmu):
+        raise ValueError(f"{fmu}: no {interface} interface declared (it has {interfaces(fmu)})")
+    cls = Slave if interface == CO_SIMULATION else MEInstance
+    return cls(fmu, name, callbacks=callbacks, logging_on=logging_on)
+
+
+__all__ = ["BUILD_HINT", "CO_SIMULATION", "MODEL_EXCHANGE", "INTERFACES", "FmuInstance", "MEInstance",
+           "Port", "Slave", "extracted", "interfaces", "model_description", "model_identifier",
+           "open_instance", "start_values", "variable_unit"]
