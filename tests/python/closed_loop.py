@@ -3,9 +3,9 @@ scripts/resonance_table.py: the resonance cases (a seat sine at an open-loop nat
 its steady-state phasors fitted by reference_lti), instances with FMU logging on (conftest's
 Instance), the shared fixtures, and the same loop in a second master, libcosim.
 
-The fmpy master loops themselves are the package's (seatvib.cosim, Gauss-Seidel at fixed step
-h): `cosim.ClosedLoop` (plant + controller; the sampled closed loop is
-x_{k+1} = Ad x_k + Bwd w_k + Bud (-K x_k + Kp T ub_k)) and `cosim.plant_loop` (the plant alone),
+The fmpy master loops themselves are the package's (seatvib.master, Gauss-Seidel at fixed step
+h): `master.ClosedLoop` (plant + controller; the sampled closed loop is
+x_{k+1} = Ad x_k + Bwd w_k + Bud (-K x_k + Kp T ub_k)) and `master.plant_loop` (the plant alone),
 both recording row k at t_k with the inputs of step k.
 """
 
@@ -19,7 +19,7 @@ import pytest
 
 import fmpy
 from conftest import ACTUATORS, FMU_DIR, HEAD, OUTPUTS, SEAT_INPUTS, STATES, Instance, Q, instances
-from seatvib import cosim
+from seatvib import cosim, master
 from seatvib.interface import SEAT_POSITIONS
 
 DIRECTIONS = ["xs", "zs", "thetas"]
@@ -34,7 +34,7 @@ RECORD = Q + HEAD
 
 @dataclass
 class Fmus:
-    """The plant and controller FMUs (seatvib.cosim extracts each once per process)."""
+    """The plant and controller FMUs (seatvib.fmu extracts each once per process)."""
 
     plant_path: Path
     ctrl_path: Path
@@ -63,14 +63,14 @@ def start_quiet(inst: Instance, params: dict | None = None) -> Instance:
     return quiet(inst.instantiate()).initialize(params)
 
 
-def start_loop(fmus: Fmus, plant_params=None, ctrl_params=None) -> cosim.ClosedLoop:
-    """A plant and a controller instance, both initialised, as a seatvib.cosim.ClosedLoop at t = 0."""
+def start_loop(fmus: Fmus, plant_params=None, ctrl_params=None) -> master.ClosedLoop:
+    """A plant and a controller instance, both initialised, as a seatvib.master.ClosedLoop at t = 0."""
     plant = start_quiet(fmus.plant(), plant_params)
     ctrl = start_quiet(fmus.controller(), ctrl_params)
-    return cosim.ClosedLoop(plant, ctrl)
+    return master.ClosedLoop(plant, ctrl)
 
 
-def free_loop(loop: cosim.ClosedLoop):
+def free_loop(loop: master.ClosedLoop):
     for inst in (loop.ctrl, loop.plant):
         try:
             inst.free()
@@ -94,7 +94,7 @@ SINE_PHASOR = -1j  # a sin(w t) = Re(-j a e^{j w t})
 # ---- resonance runs ---------------------------------------------------------------------------
 
 
-def amplitudes(run: cosim.Record, f_hz: float, t_from: float, decays=None) -> np.ndarray:
+def amplitudes(run: master.Record, f_hz: float, t_from: float, decays=None) -> np.ndarray:
     """(7,) complex phasors (RECORD order) of the sampled outputs, fitted by least squares over
     the last whole number of periods after t_from (optionally with known transient modes)."""
     from reference_lti import fit_sinusoid, last_periods
@@ -132,7 +132,7 @@ def open_loop_case(fmus: Fmus, direction: str, f_hz: float, duration: float = 12
     W = seat_sine(direction, f_hz, a, t)
     plant = fmus.plant("plant_ol")
     try:
-        run = cosim.plant_loop(start_quiet(plant), W, h)
+        run = master.plant_loop(start_quiet(plant), W, h)
     finally:
         plant.free()
     return {"phasor": amplitudes(run, f_hz, t_fit, decays) / (SINE_PHASOR * a), "run": run}
@@ -157,7 +157,7 @@ def make_controller(fmus):
 
 
 def run_libcosim(plant_fmu: Path, ctrl_fmu: Path, W: np.ndarray, h: float = H,
-                 ctrl_params: dict | None = None) -> cosim.Record:
+                 ctrl_params: dict | None = None) -> master.Record:
     """Plant and controller as two local slaves of one libcosim CosimExecution, connected by
     value reference (plant x1 ... s3_dot -> controller inputs of the same names; controller
     Fx Fz My -> plant inputs); the prescribed seat motion W[k] is written before step k by an
@@ -168,8 +168,8 @@ def run_libcosim(plant_fmu: Path, ctrl_fmu: Path, W: np.ndarray, h: float = H,
     transferred after the previous step. So the controller computes u_k from x_k and ub_k during
     step k, but the plant receives it for step k+1:
         x_{k+1} = Ad x_k + Bwd w_k + Bud u_{k-1},
-    one step of actuator delay compared with the Gauss-Seidel loop of seatvib.cosim. The
-    returned record (the layout of cosim.ClosedLoop's) holds the values observed after step k,
+    one step of actuator delay compared with the Gauss-Seidel loop of seatvib.master. The
+    returned record (the layout of master.ClosedLoop's) holds the values observed after step k,
     i.e. at t_{k+1} (the plant's accelerations there are evaluated with the inputs still held
     from step k)."""
     from libcosimpy.CosimExecution import CosimExecution
@@ -230,4 +230,4 @@ def run_libcosim(plant_fmu: Path, ctrl_fmu: Path, W: np.ndarray, h: float = H,
         raise RuntimeError(f"libcosim ended at {t_end}, expected {n * h}")
     t = (np.arange(n) + 1) * h
     names = SEAT_INPUTS + ACTUATORS + OUTPUTS
-    return cosim.Record(t, names, np.hstack([np.asarray(W, dtype=float), data]), h)
+    return master.Record(t, names, np.hstack([np.asarray(W, dtype=float), data]), h)

@@ -5,7 +5,7 @@ natural frequencies in each seat direction (15 runs). The frequencies are the UN
 frequencies of SPEC.md section 5 (generalised eigenproblem of K and M: 0.9452, 2.4492, 3.7681,
 6.1743, 8.9778 Hz), recomputed here from reference.json's K and M.
 
-What the prediction is, and why it is the discrete one. The master loop (seatvib.cosim.ClosedLoop,
+What the prediction is, and why it is the discrete one. The master loop (seatvib.master.ClosedLoop,
 set up by closed_loop.py) runs at
 h = 1e-3 with every input held over the step: the plant integrates exactly with a zero-order
 hold, and u_k = -K x_k + Kp T ub_k is applied over the whole step k. The measured samples are
@@ -44,7 +44,7 @@ from closed_loop import (  # noqa: F401 - fixtures
     start_quiet,
 )
 from conftest import ACTUATORS, OUTPUTS, STATES, Reference
-from seatvib import cosim
+from seatvib import master
 from seatvib.interface import SATURATED, SEAT_POSITIONS
 
 pytestmark = pytest.mark.timeout(60)  # tests with more work carry their own marker
@@ -67,7 +67,7 @@ def lti() -> rl.Lti:
 def gain(fmus) -> np.ndarray:
     ctrl = start_quiet(fmus.controller("gain_probe"))
     try:
-        return cosim.controller_gain(ctrl)
+        return master.controller_gain(ctrl)
     finally:
         ctrl.free()
 
@@ -262,7 +262,7 @@ def test_disable_at_5s_returns_to_open_loop(fmus, lti, gain, freqs):
         # (a) the same plant instance restored to 5 s, driven alone with Fx = Fz = My = 0
         loop.plant.fmu.setFMUstate(state)
         loop.plant.fmu.freeFMUstate(state)
-        alone = cosim.plant_loop(loop.plant, W[n1:], H, t0=t_switch)
+        alone = master.plant_loop(loop.plant, W[n1:], H, t0=t_switch)
     finally:
         free_loop(loop)
     after_x, alone_x = after.columns(STATES), alone.columns(STATES)

@@ -287,6 +287,20 @@ pub enum Action {
         null: bool,
         value: f64,
     },
+    /// A guided continuous-time loop on a Model Exchange instance, as an integrator calls
+    /// it: (from event mode fmi2EnterContinuousTimeMode, then) `steps` times fmi2SetTime(t +
+    /// h), fmi2SetContinuousStates (every state `x` times the step number),
+    /// fmi2GetDerivatives, fmi2GetEventIndicators and fmi2CompletedIntegratorStep, all with
+    /// valid sizes, and every `event_every`-th step an event (fmi2EnterEventMode,
+    /// fmi2NewDiscreteStates, fmi2EnterContinuousTimeMode). Each call is checked by the
+    /// oracle like a single [`Action::Me`].
+    MeLoop {
+        i: u8,
+        steps: u8,
+        h: f64,
+        x: f64,
+        event_every: u8,
+    },
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -493,7 +507,7 @@ pub fn generate(seed: u64, md: &ModelDescription, hostile: bool) -> Vec<Action> 
         out.push(Action::Enter(0));
         out.push(Action::Exit(0));
     }
-    let weights: [u32; 23] = [
+    let weights: [u32; 24] = [
         1,  // 0 types/version
         3,  // 1 instantiate
         2,  // 2 free
@@ -517,6 +531,7 @@ pub fn generate(seed: u64, md: &ModelDescription, hostile: bool) -> Vec<Action> 
         1,  // 20 null component
         u32::from(hostile),
         u32::from(md.model_exchange) * 16, // 22 ME functions
+        u32::from(md.model_exchange) * 4,  // 23 guided continuous-time loop
     ];
     for _ in 0..len {
         let i = rng.below(4) as u8;
@@ -691,6 +706,13 @@ pub fn generate(seed: u64, md: &ModelDescription, hostile: bool) -> Vec<Action> 
                     _ => special_real(&mut rng).clamp(-1e3, 1e3),
                 },
             },
+            23 => Action::MeLoop {
+                i,
+                steps: 1 + rng.below(12) as u8,
+                h: [1e-3, 1e-4, 0.01, 0.05][rng.below(4)],
+                x: [1e-4, -1e-3, 1e-2, 0.0][rng.below(4)],
+                event_every: [0, 2, 3, 5][rng.below(4)],
+            },
             _ => Action::Hostile(match rng.below(5) {
                 0 => Hostile::ForeignComponent(rng.below(NULL_COMPONENT_CALLS) as u8),
                 1 => Hostile::ForeignStateSet(k8(&mut rng)),
@@ -785,6 +807,23 @@ impl Coverage {
             }
         }
         (all, me)
+    }
+
+    /// Checked calls in continuous-time mode, and of them those that returned `fmi2OK`
+    /// (how often the integrator's cells of the ME table are exercised).
+    pub fn continuous_time_calls(&self) -> (u64, u64) {
+        let ct = St::ContinuousTimeMode as usize;
+        let all = self
+            .counts
+            .iter()
+            .map(|row| row[ct].iter().sum::<u64>())
+            .sum();
+        let ok = self
+            .counts
+            .iter()
+            .map(|row| row[ct][ffi::OK as usize])
+            .sum();
+        (all, ok)
     }
 
     /// Distinct (function, state, status) triples seen.
@@ -1553,7 +1592,51 @@ impl Exec<'_, '_> {
                 };
                 self.me_call(k, *which, *dn, *null, *value)
             }
+            Action::MeLoop {
+                i,
+                steps,
+                h,
+                x,
+                event_every,
+            } => {
+                let Some(k) = self.pick(*i) else {
+                    return Ok(());
+                };
+                self.me_loop(k, *steps, *h, *x, *event_every)
+            }
         }
+    }
+
+    /// [`Action::MeLoop`] on instance `k`. The `which` codes are those of [`Action::Me`].
+    fn me_loop(&mut self, k: usize, steps: u8, h: f64, x: f64, event_every: u8) -> Check {
+        const SET_TIME: u8 = 0;
+        const SET_STATES: u8 = 1;
+        const DERIVATIVES: u8 = 2;
+        const INDICATORS: u8 = 3;
+        const ENTER_EVENT: u8 = 6;
+        const NEW_DISCRETE: u8 = 7;
+        const ENTER_CONTINUOUS: u8 = 8;
+        const COMPLETED: u8 = 9;
+        if self.live[k].model.st == St::EventMode {
+            self.me_call(k, ENTER_CONTINUOUS, 0, false, 0.0)?;
+        }
+        for step in 1..=steps {
+            // The instance may have been freed or moved to another state by a refusal.
+            if k >= self.live.len() || self.live[k].model.st != St::ContinuousTimeMode {
+                return Ok(());
+            }
+            self.me_call(k, SET_TIME, 0, false, h)?;
+            self.me_call(k, SET_STATES, 0, false, x * f64::from(step))?;
+            self.me_call(k, DERIVATIVES, 0, false, 0.0)?;
+            self.me_call(k, INDICATORS, 0, false, 0.0)?;
+            self.me_call(k, COMPLETED, 0, false, 0.0)?;
+            if event_every > 0 && step % event_every == 0 {
+                self.me_call(k, ENTER_EVENT, 0, false, 0.0)?;
+                self.me_call(k, NEW_DISCRETE, 0, false, 0.0)?;
+                self.me_call(k, ENTER_CONTINUOUS, 0, false, 0.0)?;
+            }
+        }
+        Ok(())
     }
 
     fn instantiate(&mut self, v: &InstVariant) -> Check {

@@ -713,10 +713,14 @@ fn parent(args: &Args) -> Result<ExitCode, String> {
     println!("|---|---:|---:|---:|---:|---:|---:|");
     let mut total = (0u64, 0u64, 0u64);
     let (mut checked, mut me) = (0u64, 0u64);
+    let (mut ct, mut ct_ok) = (0u64, 0u64);
     for (id, t) in &rows {
         let (a, m) = t.coverage.me_calls();
         checked += a;
         me += m;
+        let (c, o) = t.coverage.continuous_time_calls();
+        ct += c;
+        ct_ok += o;
         println!(
             "| {id} | {} | {} | {} | {} | {} | {:.0} s |",
             t.sequences,
@@ -737,14 +741,17 @@ fn parent(args: &Args) -> Result<ExitCode, String> {
     }
     println!(
         "fmi-fuzz: {} sequences, {} calls, {} failures ({} distinct); Model Exchange: {} of {} \
-         checked calls ({:.1} %) to ME functions or in event/continuous-time mode",
+         checked calls ({:.1} %) to ME functions or in event/continuous-time mode; {} in \
+         continuous-time mode ({} returned fmi2OK)",
         total.0,
         total.1,
         total.2,
         groups.len(),
         me,
         checked,
-        100.0 * me as f64 / checked.max(1) as f64
+        100.0 * me as f64 / checked.max(1) as f64,
+        ct,
+        ct_ok
     );
     Ok(if total.2 == 0 {
         ExitCode::SUCCESS
