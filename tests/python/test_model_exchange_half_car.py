@@ -14,7 +14,7 @@ import pytest
 import fmpy
 
 from conftest import require_fmu
-from test_model_exchange_vehicle_controller import _ME, _dd, _structure
+from test_model_exchange_vehicle_controller import _ME, _dd, check_against_structure_and_differences
 
 HC = "HalfCarSeat"
 
@@ -139,47 +139,7 @@ def test_half_car_derivatives_and_jacobian_equal_the_equations(tmp_path, offsets
 def test_half_car_directional_derivatives_follow_model_structure_and_finite_differences(tmp_path):
     me = _ME(HC, tmp_path, {"road_mode": 4})
     try:
-        md = me.md
-        states = [d.variable.derivative.valueReference for d in md.derivatives]
-        ders = [d.variable.valueReference for d in md.derivatives]
-        reals_in = [v.valueReference for v in md.modelVariables
-                    if v.causality == "input" and v.type == "Real"]
-        knowns = states + reals_in
-        rng = np.random.default_rng(11)
-        x0 = rng.normal(size=len(states)) * 1e-3
-        u0 = rng.normal(size=len(reals_in)) * 1e-3
-        me.set_states(x0)
-        me.fmu.setReal(reals_in, list(u0))
-        deps = _structure(md)
-        worst, zeros, pairs = 0.0, 0, 0
-        for un in deps:
-            for k in knowns:
-                dd = me.fmu.getDirectionalDerivative([un], [k], [1.0])[0]
-                if k not in deps[un]:
-                    assert dd == 0.0, (md.modelVariables[un].name, md.modelVariables[k].name, dd)
-                    zeros += 1
-                    continue
-                pairs += 1
-                eps = 1e-6
-                vals = []
-                for sgn in (1, -1):
-                    xs, us = x0.copy(), u0.copy()
-                    if k in states:
-                        xs[states.index(k)] += sgn * eps
-                    else:
-                        us[reals_in.index(k)] += sgn * eps
-                    me.set_states(xs)
-                    me.fmu.setReal(reals_in, list(us))
-                    if un in ders:
-                        vals.append(me.derivatives()[ders.index(un)])
-                    else:
-                        vals.append(me.fmu.getReal([un])[0])
-                me.set_states(x0)
-                me.fmu.setReal(reals_in, list(u0))
-                fd = (vals[0] - vals[1]) / (2 * eps)
-                worst = max(worst, abs(fd - dd) / max(abs(dd), 1.0))
-        print(f"{HC}: {pairs} declared pairs, worst |FD - DD| / max(|DD|, 1) = {worst:.1e}; "
-              f"{zeros} undeclared pairs exactly 0")
+        pairs, zeros, worst = check_against_structure_and_differences(me, seed=11)
         assert pairs > 80 and zeros > 50 and worst < 1e-6
     finally:
         me.free()

@@ -117,57 +117,65 @@ def _structure(md):
     return deps
 
 
+def check_against_structure_and_differences(me, seed: int) -> tuple[int, int, float]:
+    """Every (unknown, known) pair of ME instance `me` at a random point (states and Real
+    inputs ~1e-3, `seed`): an undeclared pair must give exactly 0, a declared one is compared
+    with a central difference through the FMU. Returns (declared pairs, undeclared pairs,
+    worst |FD - DD| / max(|DD|, 1))."""
+    md = me.md
+    states = [d.variable.derivative.valueReference for d in md.derivatives]
+    ders = [d.variable.valueReference for d in md.derivatives]
+    reals_in = [v.valueReference for v in md.modelVariables
+                if v.causality == "input" and v.type == "Real"]
+    knowns = states + reals_in
+    rng = np.random.default_rng(seed)
+    x0 = rng.normal(size=len(states)) * 1e-3
+    u0 = rng.normal(size=len(reals_in)) * 1e-3
+
+    def at(xs, us):
+        if states:
+            me.set_states(xs)
+        me.fmu.setReal(reals_in, list(us))
+
+    at(x0, u0)
+    deps = _structure(md)
+    unknowns = [u for u in deps if md.modelVariables[u].type == "Real"]
+    worst, zeros, pairs = 0.0, 0, 0
+    for un in unknowns:
+        for k in knowns:
+            dd = me.fmu.getDirectionalDerivative([un], [k], [1.0])[0]
+            if k not in deps[un]:
+                assert dd == 0.0, (md.modelVariables[un].name, md.modelVariables[k].name, dd)
+                zeros += 1
+                continue
+            pairs += 1
+            # Central difference through the FMU (linear, so any step is exact to rounding).
+            eps = 1e-6
+            vals = []
+            for sgn in (1, -1):
+                xs, us = x0.copy(), u0.copy()
+                if k in states:
+                    xs[states.index(k)] += sgn * eps
+                else:
+                    us[reals_in.index(k)] += sgn * eps
+                at(xs, us)
+                if un in ders:
+                    vals.append(me.derivatives()[ders.index(un)])
+                else:
+                    vals.append(me.fmu.getReal([un])[0])
+            at(x0, u0)
+            fd = (vals[0] - vals[1]) / (2 * eps)
+            worst = max(worst, abs(fd - dd) / max(abs(dd), 1.0))
+    print(f"{me.md.modelName}: {pairs} declared pairs, worst |FD - DD| / max(|DD|, 1) = {worst:.1e}; "
+          f"{zeros} undeclared pairs exactly 0")
+    return pairs, zeros, worst
+
+
 @pytest.mark.parametrize("model_id,start", [(QC, {"road_mode": 4}), (CTRL, {})])
 def test_directional_derivatives_follow_model_structure_and_finite_differences(model_id, start, tmp_path):
     me = _ME(model_id, tmp_path, start)
     try:
-        md = me.md
-        states = [d.variable.derivative.valueReference for d in md.derivatives]
-        reals_in = [v.valueReference for v in md.modelVariables
-                    if v.causality == "input" and v.type == "Real"]
-        knowns = states + reals_in
-        rng = np.random.default_rng(5)
-        x0 = rng.normal(size=len(states)) * 1e-3
-        if states:
-            me.set_states(x0)
-        u0 = rng.normal(size=len(reals_in)) * 1e-3
-        me.fmu.setReal(reals_in, list(u0))
-        deps = _structure(md)
-        unknowns = [u for u in deps if md.modelVariables[u].type == "Real"]
-        worst, zeros, pairs = 0.0, 0, 0
-        for un in unknowns:
-            for j, k in enumerate(knowns):
-                dd = me.fmu.getDirectionalDerivative([un], [k], [1.0])[0]
-                if k not in deps[un]:
-                    assert dd == 0.0, (md.modelVariables[un].name, md.modelVariables[k].name, dd)
-                    zeros += 1
-                    continue
-                pairs += 1
-                # Central difference through the FMU (linear, so any step is exact to rounding).
-                eps = 1e-6
-                vals = []
-                for sgn in (1, -1):
-                    if k in states:
-                        xs = x0.copy()
-                        xs[states.index(k)] += sgn * eps
-                        me.set_states(xs)
-                    else:
-                        us = u0.copy()
-                        us[reals_in.index(k)] += sgn * eps
-                        me.fmu.setReal(reals_in, list(us))
-                    if un in [d.variable.valueReference for d in md.derivatives]:
-                        i = [d.variable.valueReference for d in md.derivatives].index(un)
-                        vals.append(me.derivatives()[i])
-                    else:
-                        vals.append(me.fmu.getReal([un])[0])
-                if states:
-                    me.set_states(x0)
-                me.fmu.setReal(reals_in, list(u0))
-                fd = (vals[0] - vals[1]) / (2 * eps)
-                err = abs(fd - dd) / max(abs(dd), 1.0)
-                worst = max(worst, err)
-        print(f"{model_id}: {pairs} declared pairs, worst |FD - DD| / max(|DD|, 1) = {worst:.1e}; "
-              f"{zeros} undeclared pairs exactly 0")
+        pairs, _, worst = check_against_structure_and_differences(me, seed=5)
         assert pairs > 0 and worst < 1e-6
     finally:
         me.free()

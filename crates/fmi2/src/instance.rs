@@ -1022,10 +1022,9 @@ impl<M: Model> Instance<M> {
         if let Err(status) = self.check_n_states(f, dx.len()) {
             return status;
         }
-        let Some(model) = self.model.as_ref() else {
-            return self
-                .log
-                .error(&format!("{f}: the model was not built (internal error)"));
+        let model = match self.model_or_error(f) {
+            Ok(model) => model,
+            Err(status) => return status,
         };
         model.derivatives(&self.table.refs, &self.values, self.time, dx);
         self.finite_result(f, "derivatives", dx)
@@ -1074,10 +1073,9 @@ impl<M: Model> Instance<M> {
         if let Err(status) = self.ensure_model(f) {
             return status;
         }
-        let Some(model) = self.model.as_ref() else {
-            return self
-                .log
-                .error(&format!("{f}: the model was not built (internal error)"));
+        let model = match self.model_or_error(f) {
+            Ok(model) => model,
+            Err(status) => return status,
         };
         model.event_indicators(&self.table.refs, &self.values, self.time, z);
         self.finite_result(f, "event indicators", z)
