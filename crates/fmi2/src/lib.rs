@@ -1,9 +1,13 @@
-//! The FMI 2.0 Co-Simulation export layer of seatvib.
+//! The FMI 2.0 Co-Simulation and Model Exchange export layer of seatvib.
 //!
 //! This is the only crate in the workspace with `extern "C"`, raw pointers and the FMI state
 //! machine. An FMU crate implements the small [`Model`] trait (its variable table and its model
-//! functions) and calls [`export_fmu!`] once; the macro exports all 34 FMI 2.0 functions
-//! (25 common + 9 co-simulation), each a thin wrapper over the generic implementation here.
+//! functions) and calls [`export_fmu!`] once; the macro exports the 44 FMI 2.0 functions
+//! (25 common + 9 co-simulation + 10 model exchange), each a thin wrapper over the generic
+//! implementation here. Model Exchange: continuous states and derivatives, and event
+//! indicators with a discrete state that changes only in event mode
+//! ([`Capabilities::event_indicators`], [`Model::event_indicators`],
+//! [`Model::update_discrete_states`]).
 //!
 //! What the layer guarantees for every model: panics never cross the C boundary; every call is
 //! checked against the state machine and its arguments (NULL, NaN, unknown value references,
