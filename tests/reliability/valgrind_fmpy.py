@@ -10,7 +10,8 @@ every FMU of FMU_DIR that declares <ModelExchange>: initialization, event mode,
 fmi2NewDiscreteStates, continuous-time mode, ME_STEPS (STEPS / 3, so the run under valgrind stays
 within its time limit) explicit Euler steps of fmi2SetTime +
 fmi2GetDerivatives + fmi2SetContinuousStates + fmi2CompletedIntegratorStep (with
-fmi2GetContinuousStates, fmi2GetNominalsOfContinuousStates, fmi2GetEventIndicators and a
+fmi2GetContinuousStates, fmi2GetNominalsOfContinuousStates, fmi2GetEventIndicators (every step, nz
+from the modelDescription) and a
 refused wrong-length fmi2GetDerivatives), an event-mode round trip, terminate and free.
 
 Usage: python valgrind_fmpy.py [FMU_DIR] [STEPS]
@@ -78,7 +79,9 @@ def model_exchange_loop(workdir: Path) -> tuple[int, int]:
                    if v.causality == "output" and v.type == "Real"]
         fmu.getContinuousStates(x, nx)
         fmu.getNominalsOfContinuousStates(nominal, nx)
-        fmu.getEventIndicators((c_double * 1)(), 0)
+        nz = int(md.numberOfEventIndicators or 0)
+        z = (c_double * max(nz, 1))()
+        fmu.getEventIndicators(z, nz)
         for k in range(ME_STEPS):
             t = k * h
             fmu.setTime(t)
@@ -89,6 +92,7 @@ def model_exchange_loop(workdir: Path) -> tuple[int, int]:
                 x[i] += h * dx[i]
             fmu.setContinuousStates(x, nx)
             fmu.getReal(outputs)
+            fmu.getEventIndicators(z, nz)
             fmu.completedIntegratorStep()
             if k == ME_STEPS // 2:
                 fmu.enterEventMode()
