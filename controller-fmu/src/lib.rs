@@ -522,4 +522,5 @@ pub fn documentation_html() -> String {
      absolute velocities are measured, the viscera included; a real system needs an \
      observer. Strokes of millimetres to centimetres are beyond piezo-stack travel.</p>\n"
         .to_string()
+        + saturation::DOCUMENTATION_HTML
 }

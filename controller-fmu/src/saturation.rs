@@ -58,6 +58,17 @@ impl Branch {
     }
 }
 
+/// The FMU documentation's section on saturation in Model Exchange.
+pub const DOCUMENTATION_HTML: &str = "<h2>Saturation in Model Exchange</h2>\n<p>The clipping \
+     is a discrete state with one event indicator per axis (numberOfEventIndicators = 3, in \
+     the order Fx, Fz, My): z_i = limit_i - |u_i|, u_i the unclipped law, positive in the \
+     linear range and negative beyond the limit. In continuous-time mode each axis keeps the \
+     branch of the last event (linear, +limit or -limit), so the forces are smooth there and \
+     the *_saturated flags and the directional derivatives (0 on a saturated axis) belong to \
+     that branch; fmi2ExitInitializationMode and fmi2NewDiscreteStates set the branches from \
+     the current inputs. Co-Simulation evaluates the clipped law at every communication \
+     point.</p>\n";
+
 /// The number of event indicators: one per actuator axis.
 pub const N_INDICATORS: usize = 3;
 
