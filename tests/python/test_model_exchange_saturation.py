@@ -251,7 +251,9 @@ def test_me_rk4_master_with_events_equals_the_saturated_monolithic_reference():
           f"{np.round(ref_events, 6)}")
     assert len(ref_events) >= 2 and len(t_ev) == len(ref_events)
     dt_ev = np.max(np.abs(t_ev - ref_events))
-    err_x = rel_err(X, ref_x)
+    # the plant's ME states are its 10 body states then the 3 integrated seat displacements
+    # (issue 14; unused by the body in its default seat_input mode): compare the body's
+    err_x = rel_err(X[:, :ref_x.shape[1]], ref_x)
     err_u = rel_err(U[:, 1], ref_u[:, 1])
     print(f"event times vs reference: max |dt| = {dt_ev:.1e} s; states {err_x:.1e}, Fz {err_u:.1e} relative")
     assert dt_ev < 1e-6

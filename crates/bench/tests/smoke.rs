@@ -80,6 +80,7 @@ fn model_description_parser_reads_the_plant() {
     assert_eq!(plant.model_identifier, PLANT);
     assert!(plant.guid.starts_with('{'));
     assert_eq!(plant.names_with_causality("input").len(), 9);
-    assert_eq!(plant.names_with_causality("output").len(), 20);
+    // 20 body and seat-load outputs, seat_*_integrated (3) and seat_load_on_vehicle_* (3)
+    assert_eq!(plant.names_with_causality("output").len(), 26);
     assert_eq!(plant.variable("seat_z").unwrap().causality, "input");
 }
