@@ -16,9 +16,15 @@
 //! - [`design`]: either placement, then verification that eig(A - Bu K) equals the requested
 //!   poles to a relative 1e-9; a [`Design`] is never returned unverified.
 //!
+//! - [`solve_discrete_are`] / [`kalman_predictor`]: the discrete algebraic Riccati equation
+//!   (structure-preserving doubling) and the steady-state Kalman predictor gain.
+//! - [`design_observer`]: output feedback, a Kalman predictor on the design model at the step
+//!   size h that estimates the law's relative displacements and absolute velocities from the
+//!   seat accelerometers, the seat load cells and optionally a trunk gyro (module
+//!   [`observer`]).
+//!
 //! What it is not for: it does not simulate, compute transmissibilities or check the comfort
-//! bars of section 6; it does not build an observer (the law assumes all five relative
-//! displacements and absolute velocities, viscera included, are measured); it does not model
+//! bars of section 6; it does not model
 //! actuator dynamics or stroke limits beyond force clipping. Pole sets are restricted to five
 //! distinct, stable complex-conjugate pairs (one per body mode); real poles are refused.
 //!
@@ -29,9 +35,11 @@
 // `!(x > tol)` is deliberate throughout: a NaN must fail every acceptance check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod dare;
 mod law;
 mod linalg;
 mod modal;
+pub mod observer;
 mod robust;
 
 use std::fmt;
@@ -39,8 +47,10 @@ use std::fmt;
 use nalgebra::{Complex, SMatrix};
 use seatvib_model::LinearModel;
 
+pub use dare::{kalman_predictor, lu_solve, solve_discrete_are, spectral_radius_bound};
 pub use law::ControlLaw;
 pub use modal::modal_placement;
+pub use observer::{design_observer, DiscreteObserver, NoiseLevels, Sensors};
 pub use robust::robust_placement;
 
 use linalg::{fmt_c, C64};
