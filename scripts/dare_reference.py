@@ -7,7 +7,8 @@ Cases (all deterministic):
   unit circle, Q = C^T C positive semidefinite, R positive definite);
 - the observer problem of the PolePlacementController (default model, default noise levels
   and sensors, h = 1 ms), its F, H, Q, R built here in numpy from tests/data/reference.json's
-  A, Bw, Bu and parameters by the formulas of crates/control/src/observer.rs's module doc,
+  A, Bw, Bu and parameters by the formulas of crates/control/src/observer.rs's module doc
+  (the continuous model exactly discretised with a and u held),
   independently of the Rust code; P = solve_discrete_are(F^T, H^T, Q, R) and the predictor
   gain L = F P H^T (H P H^T + R)^-1.
 
@@ -60,23 +61,19 @@ def observer_problem(ref: dict, h: float, noise: dict = NOISE, sensors=SENSORS) 
     A, Bw, Bu = (np.array(ref[k], dtype=float) for k in ("A", "Bw", "Bu"))
     p = ref["parameters"]
     p = {k: (v["value"] if isinstance(v, dict) else v) for k, v in p.items()}
-    ad, bd = zoh(A, np.hstack([Bw, Bu]), h)
     n = 19
     i3 = np.eye(3)
-    F = np.zeros((n, n))
-    F[:10, :10] = ad
-    F[:10, 10:16] = bd[:, :6]
-    F[10:13, 10:13] = i3
-    F[10:13, 13:16] = h * i3
-    F[10:13, 16:19] = -h * h / 2 * i3
-    F[13:16, 13:16] = i3
-    F[13:16, 16:19] = -h * i3
-    F[16:19, 16:19] = i3
-    Ga = np.zeros((n, 3))
-    Ga[10:13] = h * h / 2 * i3
-    Ga[13:16] = h * i3
-    Gu = np.zeros((n, 3))
-    Gu[:10] = bd[:, 6:]
+    # continuous model: x' = A x + Bw [ub; vb] + Bu u, ub' = vb, vb' = a - b, b' = 0
+    Ac = np.zeros((n, n))
+    Ac[:10, :10] = A
+    Ac[:10, 10:16] = Bw
+    Ac[10:13, 13:16] = i3
+    Ac[13:16, 16:19] = -i3
+    Bc = np.zeros((n, 6))  # inputs [a; u]
+    Bc[13:16, :3] = i3
+    Bc[:10, 3:] = Bu
+    F, G = zoh(Ac, Bc, h)
+    Ga, Gu = G[:, :3], G[:, 3:]
     H = np.zeros((7, n))
     for i, (k, c) in enumerate([(p["kx"], p["cx"]), (p["kz"], p["cz"]), (p["ktheta"], p["ctheta"])]):
         if sensors[i]:

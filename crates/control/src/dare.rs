@@ -148,7 +148,7 @@ pub fn solve_discrete_are<const N: usize, const M: usize>(
         })?;
         let h_next = hk + ak.transpose() * hk * w_inv_a;
         let g_next = gk + ak * w_inv_g * ak.transpose();
-        ak = ak * w_inv_a;
+        ak *= w_inv_a;
         let h_next = (h_next + h_next.transpose()) * 0.5;
         gk = (g_next + g_next.transpose()) * 0.5;
         let change = (h_next - hk).norm();

@@ -8,15 +8,20 @@
 //! trunk rate gyro (theta1', absolute). No body state and no seat displacement is measured.
 //!
 //! Estimator state z (19) = [x (10): q, q' of the design model, absolute; ub (3): seat
-//! displacement xs zs thetas; vb (3): seat velocity; b (3): accelerometer biases]. Over a step
-//! h with the measured accelerations a and the commanded forces u held (the sampled plant the
-//! plant FMU integrates, which holds the seat motion [ub; vb] and u over the step):
+//! displacement xs zs thetas; vb (3): seat velocity; b (3): accelerometer biases], the
+//! continuous model
 //! ```text
-//! x+  = Ad x + Bwd [ub; vb] + Bud u         (Ad, Bwd, Bud: exact ZOH of A, Bw, Bu over h)
-//! ub+ = ub + h vb + h^2/2 (a - b)
-//! vb+ = vb + h (a - b)
-//! b+  = b
+//! x' = A x + Bw [ub; vb] + Bu u,   ub' = vb,   vb' = a - b,   b' = 0
 //! ```
+//! discretised exactly over the step h with the measured accelerations a and the commanded
+//! forces u held (z+ = F z + Ga a + Gu u; F, Ga, Gu from the exponential of the 25 x 25
+//! augmented matrix; the x block of F is exp(A h) and Gu's is the plant's ZOH Bud). The seat
+//! moves smoothly within the step in this model. (A model with the seat motion [ub; vb] held
+//! over the step, as the plant FMU integrates it, would let the filter read the absolute seat
+//! velocity from the hold's half-step lag of the body behind the seat: an artefact of the
+//! co-simulation that made the slowest filter pole depend on h, -0.12 1/s at h = 1 ms against
+//! -0.22 1/s at 0.1 ms. This one gives the same filter, the continuous Kalman-Bucy one, at
+//! every h.)
 //! Measurements y (7): the three load cells (spring + damper, i.e. seat load + own command),
 //! the gyro, and a pseudo-measurement ub = 0 (a seat travels a bounded distance: this is what
 //! keeps the integrated seat motion from drifting; its noise `seat_travel`/`seat_tilt` sets
@@ -36,7 +41,7 @@
 //! with the plant: eig = eig(Ad - Bud K) and eig(F - L H) (separation).
 
 use nalgebra::{Complex, SMatrix, SVector, Schur};
-use seatvib_model::{LinearModel, Zoh};
+use seatvib_model::LinearModel;
 
 use crate::dare::kalman_predictor;
 use crate::linalg::{fmt_c, null_vector, EPS, MAX_NITER};
@@ -44,6 +49,8 @@ use crate::{modal, DesignError};
 
 /// Estimator state dimension: 10 plant states, seat displacement, seat velocity, biases.
 pub const N_ESTIMATOR: usize = 19;
+/// Size of the matrix whose exponential discretises the estimator model (states + a + u).
+const N_AUGMENTED: usize = N_ESTIMATOR + 6;
 /// Measurement dimension: three load cells, the gyro, the three pseudo-measurements.
 pub const N_MEASUREMENTS: usize = 7;
 /// The sample step the noise levels are quoted at (s).
@@ -295,9 +302,8 @@ pub struct KalmanProblem {
     pub r: SMatrix<f64, N_MEASUREMENTS, N_MEASUREMENTS>,
 }
 
-/// Builds the [`KalmanProblem`] for step `h`, refusing noise levels that are not finite and
-/// > 0 and a step that is not finite and > 0 (no observability check: see
-/// [`check_observability`]).
+/// Builds the [`KalmanProblem`] for step `h`, refusing noise levels and a step that are not
+/// finite and positive (no observability check: see [`check_observability`]).
 pub fn kalman_problem(
     model: &LinearModel,
     sensors: &Sensors,
@@ -317,26 +323,34 @@ pub fn kalman_problem(
             "observer step size must be finite and > 0, got {h}"
         )));
     }
-    let zoh = Zoh::new(&model.a, &model.b, h);
-    let mut f = EstMatrix::zeros();
-    f.fixed_view_mut::<10, 10>(0, 0).copy_from(&zoh.ad);
-    f.fixed_view_mut::<10, 6>(0, 10)
-        .copy_from(&zoh.bd.fixed_view::<10, 6>(0, 0));
-    let mut g_force = SMatrix::<f64, N_ESTIMATOR, 3>::zeros();
-    g_force
-        .fixed_view_mut::<10, 3>(0, 0)
-        .copy_from(&zoh.bd.fixed_view::<10, 3>(0, 6));
-    let mut g_acc = SMatrix::<f64, N_ESTIMATOR, 3>::zeros();
+    // The continuous model x' = A x + Bw [ub; vb] + Bu u, ub' = vb, vb' = a - b, b' = 0,
+    // discretised exactly with a and u held over the step: the exponential of
+    // [[Ac, Bc], [0, 0]] h (25 x 25).
+    let mut augmented = SMatrix::<f64, N_AUGMENTED, N_AUGMENTED>::zeros();
+    augmented
+        .fixed_view_mut::<10, 10>(0, 0)
+        .copy_from(&(model.a * h));
+    augmented
+        .fixed_view_mut::<10, 6>(0, 10)
+        .copy_from(&(model.bw * h));
+    augmented
+        .fixed_view_mut::<10, 3>(0, N_ESTIMATOR + 3)
+        .copy_from(&(model.bu * h));
     for i in 0..3 {
-        f[(10 + i, 10 + i)] = 1.0;
-        f[(10 + i, 13 + i)] = h;
-        f[(10 + i, 16 + i)] = -0.5 * h * h;
-        f[(13 + i, 13 + i)] = 1.0;
-        f[(13 + i, 16 + i)] = -h;
-        f[(16 + i, 16 + i)] = 1.0;
-        g_acc[(10 + i, i)] = 0.5 * h * h;
-        g_acc[(13 + i, i)] = h;
+        augmented[(10 + i, 13 + i)] = h;
+        augmented[(13 + i, 16 + i)] = -h;
+        augmented[(13 + i, N_ESTIMATOR + i)] = h;
     }
+    let exponential = augmented.exp();
+    let f: EstMatrix = exponential
+        .fixed_view::<N_ESTIMATOR, N_ESTIMATOR>(0, 0)
+        .into_owned();
+    let g_acc = exponential
+        .fixed_view::<N_ESTIMATOR, 3>(0, N_ESTIMATOR)
+        .into_owned();
+    let g_force = exponential
+        .fixed_view::<N_ESTIMATOR, 3>(0, N_ESTIMATOR + 3)
+        .into_owned();
     let h_matrix = measurement_matrix(model, sensors);
     let scale = REFERENCE_STEP / h;
     let n = noise;
