@@ -6,6 +6,9 @@
 //! parameters (set both FMUs alike, or differently to model a mismatch); each step evaluates
 //! u = -Kp (q - T ub) - Kv q' with per-axis saturation. The FMI API is `seatvib-fmi2`'s.
 
+mod observer;
+
+use observer::{Observer, ObserverVars};
 use seatvib_control::{design, rule_poles, ControlLaw, Placement, PoleSpec};
 use seatvib_fmi2::{
     Capabilities, DefaultExperiment, EnumType, Known, Model, ModelInfo, TableBuilder, Unknown,
@@ -109,6 +112,7 @@ pub struct ControllerVars {
     gain: usize,
     cl_pole_re: usize,
     cl_pole_im: usize,
+    observer: ObserverVars,
 }
 
 /// The controller model behind the FMU: the designed control law.
@@ -119,6 +123,8 @@ pub struct Controller {
     /// partial derivatives of a clipped or disabled axis are 0).
     enabled: bool,
     clipped: [bool; 3],
+    /// `feedback = observer`: the estimator (None: full-state feedback).
+    observer: Option<Observer>,
 }
 
 /// Unit of gain entry (row, column): actuator unit per state unit.
@@ -139,7 +145,7 @@ fn gain_unit(row: usize, col: usize) -> &'static str {
 }
 
 impl Controller {
-    fn evaluate(&mut self, v: &ControllerVars, values: &mut [f64]) {
+    fn evaluate(&mut self, v: &ControllerVars, values: &mut [f64], t: f64) {
         let enabled = values[v.enabled] != 0.0;
         // The limits are tunable: the law always uses the current ones (updated in place).
         self.law
@@ -147,10 +153,15 @@ impl Controller {
             .copy_from_slice(&values[v.limits..v.limits + 3]);
         let x = seatvib_model::Vec10::from_column_slice(&values[v.states..v.states + 10]);
         let seat = nalgebra_vector3(&values[v.seat..v.seat + 3]);
-        let (forces, clipped) = if enabled {
-            self.law.evaluate(&x, &seat)
-        } else {
+        if let Some(observer) = &self.observer {
+            observer.write_estimates(&v.observer, values);
+        }
+        let (forces, clipped) = if !enabled {
             ([0.0; 3], [false; 3])
+        } else if let Some(observer) = self.observer.as_mut() {
+            observer.forces_at(&self.law, t)
+        } else {
+            self.law.evaluate(&x, &seat)
         };
         values[v.forces..v.forces + 3].copy_from_slice(&forces);
         self.enabled = enabled;
@@ -182,7 +193,7 @@ impl Model for Controller {
             stop_time: 10.0,
             step_size: 1e-3,
         },
-        enum_types: &[&POLE_MODE, &PLACEMENT],
+        enum_types: &[&POLE_MODE, &PLACEMENT, &observer::FEEDBACK],
     };
 
     /// Model Exchange with no continuous states: the forces are a direct (static) function
@@ -205,7 +216,8 @@ impl Model for Controller {
         let Known::Input(input) = known else {
             return None;
         };
-        let active = self.enabled && !self.clipped[axis];
+        // observer mode: the forces depend on the estimate only, on no input directly
+        let active = self.enabled && !self.clipped[axis] && self.observer.is_none();
         let k = |col: usize| self.law.gain[(axis, col)];
         let value = if let Some(j) = input.checked_sub(v.states).filter(|&j| j < 10) {
             -k(j)
@@ -367,6 +379,7 @@ impl Model for Controller {
                 format!("Achieved closed-loop pole {}: imaginary part", i + 1),
             )
         }));
+        let observer = observer::declare(t);
         ControllerVars {
             params,
             pole_scale,
@@ -384,6 +397,7 @@ impl Model for Controller {
             gain,
             cl_pole_re,
             cl_pole_im,
+            observer,
         }
     }
 
@@ -425,39 +439,59 @@ impl Model for Controller {
         let mut limits = [0.0; 3];
         limits.copy_from_slice(&values[v.limits..v.limits + 3]);
         let law = ControlLaw::try_new(designed.gain, limits).map_err(|e| e.to_string())?;
+        let observer = Observer::initialize(&v.observer, values, &model)?;
         let mut controller = Controller {
             law,
             enabled: false,
             clipped: [false; 3],
+            observer,
         };
         controller.calculate_outputs(v, values, 0.0);
         Ok(controller)
     }
 
-    fn calculate_outputs(&mut self, v: &ControllerVars, values: &mut [f64], _t: f64) {
-        self.evaluate(v, values);
+    fn calculate_outputs(&mut self, v: &ControllerVars, values: &mut [f64], t: f64) {
+        self.evaluate(v, values, t);
     }
 
     fn do_step(
         &mut self,
         v: &ControllerVars,
         values: &mut [f64],
-        _t: f64,
-        _h: f64,
+        t: f64,
+        h: f64,
     ) -> Result<(), String> {
-        // A static law: the output at the end of the step is the law at the held inputs.
-        self.evaluate(v, values);
+        if let Some(observer) = self.observer.as_mut() {
+            // the forces output over the step: the law at the a-priori estimate, now limits
+            let forces = if values[v.enabled] != 0.0 {
+                observer.forces(&self.law).0
+            } else {
+                [0.0; 3]
+            };
+            let theta1_dot = values[v.states + 7];
+            observer.step(&v.observer, values, &forces, theta1_dot, h)?;
+            observer.set_time(t + h);
+        }
+        // Full state: a static law, the output at the end of the step is the law at the held
+        // inputs. Observer: the law at the updated estimate.
+        self.evaluate(v, values, t + h);
         Ok(())
     }
 
-    fn save_state(&self, _out: &mut Vec<u8>) {}
+    fn save_state(&self, out: &mut Vec<u8>) {
+        if let Some(observer) = &self.observer {
+            observer.save(out);
+        }
+    }
 
     fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        if bytes.is_empty() {
+        if let Some(observer) = self.observer.as_mut() {
+            observer.load(bytes)
+        } else if bytes.is_empty() {
             Ok(())
         } else {
             Err(format!(
-                "the controller has no dynamic state, got {} bytes",
+                "the controller in full_state mode has no dynamic state, got {} bytes",
                 bytes.len()
             ))
         }
@@ -485,6 +519,8 @@ pub fn documentation_html() -> String {
      the gain as K[row,column].</p>\n\
      <h2>Limits</h2><p>Full-state feedback assumes all five relative displacements and \
      absolute velocities are measured, the viscera included; a real system needs an \
-     observer. Strokes of millimetres to centimetres are beyond piezo-stack travel.</p>\n"
+     observer (feedback = observer, below). Strokes of millimetres to centimetres are \
+     beyond piezo-stack travel.</p>\n"
         .to_string()
+        + &observer::documentation_html()
 }
