@@ -447,6 +447,10 @@ impl Model for Controller {
             observer,
         };
         controller.calculate_outputs(v, values, 0.0);
+        if let Some(observer) = controller.observer.as_mut() {
+            // the layer evaluates the outputs at the FMU's start time next: the estimate's time
+            observer.clear_time();
+        }
         Ok(controller)
     }
 

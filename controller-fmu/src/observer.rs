@@ -467,6 +467,11 @@ impl Observer {
         Ok(())
     }
 
+    /// Forgets the estimate's time: the next output evaluation sets it.
+    pub fn clear_time(&mut self) {
+        self.time = None;
+    }
+
     /// Marks the estimate as being for FMU time `t` (after a step to `t`).
     pub fn set_time(&mut self, t: f64) {
         self.time = Some(t);
