@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PolePlacementController" guid="{b0a00cf6-2733-cc57-7d54-ea57f53238ac}" description="Multivariable pole-placement controller for the 5-DOF seated body: relative displacement and absolute velocity feedback from seat actuators (Fx, Fz, My), gain designed at initialisation by modal placement (CONTROLLER.md)." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PolePlacementController" guid="{4f465c64-a92f-edc0-65f0-e27cc6dd3a30}" description="Multivariable pole-placement controller for the 5-DOF seated body: relative displacement and absolute velocity feedback from seat actuators (Fx, Fz, My), gain designed at initialisation by modal placement (CONTROLLER.md)." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="PolePlacementController" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="PolePlacementController" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -521,7 +521,7 @@
       <Real unit="rad/s2" min="0.0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="observer_h" valueReference="139" description="Step size the observer is designed for at initialisation (its poles obs_pole_re/im are for this h; a step of another size designs for that size)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.001"/>
+      <Real unit="s" min="1e-6" max="0.05" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="seat_ax" valueReference="140" description="Seat-pan fore-and-aft acceleration (observer mode; the vehicle&apos;s output seat_ax)" causality="input" variability="continuous">
       <Real unit="m/s2" min="-1000000.0" max="1000000.0" start="0.0"/>

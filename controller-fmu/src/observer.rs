@@ -40,6 +40,13 @@ pub static FEEDBACK: EnumType = EnumType {
 
 /// Designs kept per instance (step sizes).
 pub const CACHE_SIZE: usize = 4;
+/// Longest step the filter is designed for (s): a longer communication step is divided into
+/// equal sub-steps of at most this, the measurement used in the first.
+pub const MAX_DESIGN_STEP: f64 = 0.05;
+/// Longest communication step accepted in observer mode (s): 20 000 sub-steps.
+pub const MAX_STEP: f64 = 1000.0;
+/// Shortest step that updates the estimate (s): a shorter one leaves it as it is.
+pub const MIN_DESIGN_STEP: f64 = 1e-6;
 /// Relative difference of step sizes treated as the same step (as the plant's cache).
 const SAME_STEP_RELATIVE: f64 = 1e-13;
 /// Bytes of the saved estimate.
@@ -220,7 +227,7 @@ pub fn declare(t: &mut TableBuilder) -> ObserverVars {
             "Step size the observer is designed for at initialisation (its poles obs_pole_re/im \
              are for this h; a step of another size designs for that size)",
         )
-        .with_range(Some(0.0), None),
+        .with_range(Some(MIN_DESIGN_STEP), Some(MAX_DESIGN_STEP)),
     );
     let acc = t.add_all(
         ACC_INPUTS.map(|(name, unit, description)| Var::input(name, 0.0, Some(unit), description)),
@@ -437,7 +444,11 @@ impl Observer {
     }
 
     /// One predictor update over the step `h` with the inputs in `values` at the start of the
-    /// step and the forces `forces` the controller output over it.
+    /// step and the forces `forces` the controller output over it. A step longer than
+    /// [`MAX_DESIGN_STEP`] runs as n equal sub-steps (the measurement update in the first, then
+    /// predictions with the same held accelerations and forces); one shorter than
+    /// [`MIN_DESIGN_STEP`] leaves the estimate unchanged; one longer than [`MAX_STEP`] is
+    /// refused.
     pub fn step(
         &mut self,
         v: &ObserverVars,
@@ -446,7 +457,22 @@ impl Observer {
         theta1_dot: f64,
         h: f64,
     ) -> Result<(), String> {
-        let slot = self.slot_for(h)?;
+        if h < MIN_DESIGN_STEP {
+            return Ok(());
+        }
+        if !(h <= MAX_STEP) {
+            return Err(format!(
+                "observer mode: the step size {h} s is longer than {MAX_STEP} s (the estimator \
+                 runs sub-steps of at most {MAX_DESIGN_STEP} s)"
+            ));
+        }
+        let n = if h > MAX_DESIGN_STEP {
+            (h / MAX_DESIGN_STEP).ceil()
+        } else {
+            1.0
+        };
+        let h_sub = h / n;
+        let slot = self.slot_for(h_sub)?;
         let Some(design) = self.designs[slot].as_ref() else {
             return Err("observer: internal error, no design for the step".to_string());
         };
@@ -463,7 +489,12 @@ impl Observer {
             y[3] = theta1_dot;
         }
         // y[4..7] = 0: the pseudo-measurement of the seat displacement
-        self.estimate = design.step(&self.estimate, &acc, &u, &y);
+        let mut z = design.step(&self.estimate, &acc, &u, &y);
+        let drive = design.g_acc * acc + design.g_force * u;
+        for _ in 1..(n as u64) {
+            z = design.f * z + drive;
+        }
+        self.estimate = z;
         Ok(())
     }
 

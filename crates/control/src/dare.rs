@@ -114,9 +114,14 @@ pub fn spectral_radius_bound<const N: usize>(a: &SMatrix<f64, N, N>) -> f64 {
 /// (`q` symmetric positive semidefinite, `r` symmetric positive definite), as
 /// `scipy.linalg.solve_discrete_are(a, b, q, r)` defines it.
 ///
-/// Refuses non-finite input, a singular `r`, a doubling that does not converge in 60 steps,
-/// a relative residual above 1e-9 and a closed loop A - B K that is not stable (each with a
-/// message saying which). Allocates nothing (fixed-size matrices on the stack).
+/// Doubling (SDA) first; if it breaks down (badly scaled problems: a singular I + G H) the
+/// Riccati recursion X <- A^T X A - ... + Q from X = Q until its gain stabilizes the loop.
+/// Then Hewer's Newton refinement: with K = (R + B^T X B)^-1 B^T X A and Acl = A - B K, X
+/// solves the Stein equation X = Acl^T X Acl + Q + K^T R K (squared Smith iteration, no
+/// inverse), until X stops changing (quadratic convergence). Refuses non-finite input, a
+/// singular `r`, a relative residual above 1e-9 (relative to the terms of the equation) and a
+/// closed loop A - B K that is not stable (each with a message saying which). Allocates
+/// nothing (fixed-size matrices on the stack).
 pub fn solve_discrete_are<const N: usize, const M: usize>(
     a: &SMatrix<f64, N, N>,
     b: &SMatrix<f64, N, M>,
@@ -129,52 +134,44 @@ pub fn solve_discrete_are<const N: usize, const M: usize>(
             "Riccati equation: A, B, Q or R has non-finite entries",
         ));
     }
-    let r_inv_bt = lu_solve(r, &b.transpose()).ok_or_else(|| {
-        DesignError::new("Riccati equation: R is singular (every noise variance must be > 0)")
-    })?;
-    let identity = SMatrix::<f64, N, N>::identity();
-    let mut ak = *a;
-    let mut gk = b * r_inv_bt;
-    gk = (gk + gk.transpose()) * 0.5;
-    let mut hk = (q + q.transpose()) * 0.5;
-    let mut converged = false;
-    for _ in 0..MAX_DOUBLINGS {
-        let w = identity + gk * hk;
-        let w_inv_a = lu_solve(&w, &ak).ok_or_else(|| {
-            DesignError::new("Riccati equation: the doubling met a singular I + G H")
-        })?;
-        let w_inv_g = lu_solve(&w, &gk).ok_or_else(|| {
-            DesignError::new("Riccati equation: the doubling met a singular I + G H")
-        })?;
-        let h_next = hk + ak.transpose() * hk * w_inv_a;
-        let g_next = gk + ak * w_inv_g * ak.transpose();
-        ak *= w_inv_a;
-        let h_next = (h_next + h_next.transpose()) * 0.5;
-        gk = (g_next + g_next.transpose()) * 0.5;
-        let change = (h_next - hk).norm();
-        let size = h_next.norm();
-        hk = h_next;
-        if !(size.is_finite()) {
-            break;
-        }
-        if change <= CONVERGED * size || ak.norm() <= CONVERGED {
-            converged = true;
-            break;
-        }
-    }
-    if !converged {
+    if lu_solve(r, &SMatrix::<f64, M, M>::identity()).is_none() {
         return Err(DesignError::new(
-            "Riccati equation: the doubling did not converge (no stabilizing solution: an \
-             unstable or marginal mode that the measurements or the inputs do not reach)",
+            "Riccati equation: R is singular (every noise variance must be > 0)",
         ));
     }
-    let x = hk;
-    // Verification: residual and closed-loop stability.
-    let s = r + b.transpose() * x * b;
-    let k = lu_solve(&s, &(b.transpose() * x * a))
+    let q = (q + q.transpose()) * 0.5;
+    let r = (r + r.transpose()) * 0.5;
+    // Output scaling (X is invariant): unit diagonal R.
+    let e = SMatrix::<f64, M, M>::from_diagonal(&r.diagonal().map(|v| 1.0 / v.abs().sqrt()));
+    let (b, r) = (b * e, e * r * e);
+    let first = match doubling(a, &b, &q, &r) {
+        Some(x) if stabilizes(a, &b, &r, &x) => x,
+        _ => recursion(a, &b, &q, &r).ok_or_else(|| {
+            DesignError::new(
+                "Riccati equation: no stabilizing solution found (an unstable or marginal mode \
+                 that the measurements or the inputs do not reach)",
+            )
+        })?,
+    };
+    // State scaling X = T X' T with T = sqrt(diag X): the refinement and the checks run on a
+    // problem whose solution has a unit diagonal (A' = T A T^-1, B' = T B, Q' = T^-1 Q T^-1).
+    let largest = first.diagonal().amax();
+    let t = first
+        .diagonal()
+        .map(|v| v.max(1e-30 * largest).max(f64::MIN_POSITIVE).sqrt());
+    let (tm, tinv) = (
+        SMatrix::<f64, N, N>::from_diagonal(&t),
+        SMatrix::<f64, N, N>::from_diagonal(&t.map(|v| 1.0 / v)),
+    );
+    let (a, b, q) = (tm * a * tinv, tm * b, tinv * q * tinv);
+    let x = refine(&a, &b, &q, &r, tinv * first * tinv);
+    // Verification (scaled problem): residual and closed-loop stability.
+    let k = gain(&a, &b, &r, &x)
         .ok_or_else(|| DesignError::new("Riccati equation: R + B^T X B is singular"))?;
-    let residual = a.transpose() * x * a - a.transpose() * x * b * k + q - x;
-    let rel = residual.norm() / x.norm().max(q.norm()).max(f64::MIN_POSITIVE);
+    let axa = a.transpose() * x * a;
+    let residual = axa - a.transpose() * x * b * k + q - x;
+    let scale = axa.norm() + q.norm() + x.norm();
+    let rel = residual.norm() / scale.max(f64::MIN_POSITIVE);
     if !(rel <= MAX_RESIDUAL) {
         return Err(DesignError::new(format!(
             "Riccati equation: the solution's relative residual is {rel:.3e} (> 1e-9)"
@@ -187,7 +184,143 @@ pub fn solve_discrete_are<const N: usize, const M: usize>(
              {radius:.6})"
         )));
     }
+    let x = tm * x * tm;
     Ok(x)
+}
+
+/// True if the gain of `x` stabilizes A - B K.
+fn stabilizes<const N: usize, const M: usize>(
+    a: &SMatrix<f64, N, N>,
+    b: &SMatrix<f64, N, M>,
+    r: &SMatrix<f64, M, M>,
+    x: &SMatrix<f64, N, N>,
+) -> bool {
+    gain(a, b, r, x).is_some_and(|k| spectral_radius_bound(&(a - b * k)) < 1.0)
+}
+
+/// K = (R + B^T X B)^-1 B^T X A, or `None` if R + B^T X B is singular.
+fn gain<const N: usize, const M: usize>(
+    a: &SMatrix<f64, N, N>,
+    b: &SMatrix<f64, N, M>,
+    r: &SMatrix<f64, M, M>,
+    x: &SMatrix<f64, N, N>,
+) -> Option<SMatrix<f64, M, N>> {
+    let s = r + b.transpose() * x * b;
+    lu_solve(&s, &(b.transpose() * x * a))
+}
+
+/// The doubling iteration (module doc); `None` if it breaks down or does not converge.
+fn doubling<const N: usize, const M: usize>(
+    a: &SMatrix<f64, N, N>,
+    b: &SMatrix<f64, N, M>,
+    q: &SMatrix<f64, N, N>,
+    r: &SMatrix<f64, M, M>,
+) -> Option<SMatrix<f64, N, N>> {
+    let r_inv_bt = lu_solve(r, &b.transpose())?;
+    let identity = SMatrix::<f64, N, N>::identity();
+    let mut ak = *a;
+    let mut gk = b * r_inv_bt;
+    gk = (gk + gk.transpose()) * 0.5;
+    let mut hk = *q;
+    for _ in 0..MAX_DOUBLINGS {
+        let w = identity + gk * hk;
+        let w_inv_a = lu_solve(&w, &ak)?;
+        let w_inv_g = lu_solve(&w, &gk)?;
+        let h_next = hk + ak.transpose() * hk * w_inv_a;
+        let g_next = gk + ak * w_inv_g * ak.transpose();
+        ak *= w_inv_a;
+        let h_next = (h_next + h_next.transpose()) * 0.5;
+        gk = (g_next + g_next.transpose()) * 0.5;
+        let change = (h_next - hk).norm();
+        let size = h_next.norm();
+        hk = h_next;
+        if !(size.is_finite() && ak.iter().all(|v| v.is_finite())) {
+            return None;
+        }
+        if change <= CONVERGED * size || ak.norm() <= CONVERGED {
+            return Some(hk);
+        }
+    }
+    None
+}
+
+/// The Riccati recursion from X = Q until its gain stabilizes A - B K (checked every 16
+/// steps, at most 2000 steps); `None` if it never does.
+fn recursion<const N: usize, const M: usize>(
+    a: &SMatrix<f64, N, N>,
+    b: &SMatrix<f64, N, M>,
+    q: &SMatrix<f64, N, N>,
+    r: &SMatrix<f64, M, M>,
+) -> Option<SMatrix<f64, N, N>> {
+    let mut x = *q;
+    for step in 0..2000 {
+        let k = gain(a, b, r, &x)?;
+        if step % 16 == 15 && stabilizes(a, b, r, &x) {
+            return Some(x);
+        }
+        // Joseph-like form: (A - B K)^T X (A - B K) + K^T R K + Q, symmetric and >= 0
+        let acl = a - b * k;
+        let next = acl.transpose() * x * acl + k.transpose() * r * k + q;
+        x = (next + next.transpose()) * 0.5;
+        if !x.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+    }
+    None
+}
+
+/// Hewer's Newton iteration from a stabilizing `x` (module doc), at most 12 steps.
+fn refine<const N: usize, const M: usize>(
+    a: &SMatrix<f64, N, N>,
+    b: &SMatrix<f64, N, M>,
+    q: &SMatrix<f64, N, N>,
+    r: &SMatrix<f64, M, M>,
+    mut x: SMatrix<f64, N, N>,
+) -> SMatrix<f64, N, N> {
+    for _ in 0..12 {
+        let Some(k) = gain(a, b, r, &x) else {
+            return x;
+        };
+        let acl = a - b * k;
+        if !(spectral_radius_bound(&acl) < 1.0) {
+            return x;
+        }
+        let w = q + k.transpose() * r * k;
+        let Some(next) = stein(&acl, &w) else {
+            return x;
+        };
+        let change = (next - x).norm();
+        let size = next.norm();
+        x = next;
+        if !(change > 1e-15 * size) {
+            break;
+        }
+    }
+    x
+}
+
+/// X = Acl^T X Acl + W for a stable Acl, by the squared Smith iteration
+/// (S <- S + M^T S M, M <- M M from S = W, M = Acl); `None` if it does not converge.
+fn stein<const N: usize>(
+    acl: &SMatrix<f64, N, N>,
+    w: &SMatrix<f64, N, N>,
+) -> Option<SMatrix<f64, N, N>> {
+    let mut s = *w;
+    let mut m = *acl;
+    for _ in 0..MAX_DOUBLINGS {
+        let next = s + m.transpose() * s * m;
+        let next = (next + next.transpose()) * 0.5;
+        let change = (next - s).norm();
+        s = next;
+        m = m * m;
+        if !s.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        if change <= 1e-17 * s.norm() || m.norm() <= 1e-17 {
+            return Some(s);
+        }
+    }
+    None
 }
 
 /// The steady-state Kalman predictor of `z+ = F z + w, y = H z + v` (cov w = `q`, cov v =

@@ -129,3 +129,17 @@ fn observer_is_stable_over_step_sizes_and_the_filter_converges_to_one_design() {
         });
     assert!(hi - lo < 0.05 * lo.abs(), "{slowest:?}");
 }
+
+#[test]
+fn designable_over_the_fmu_step_range() {
+    // the FMU designs for 1 us ..= 50 ms (longer steps run in sub-steps)
+    let m = default_model();
+    let mut h = 1e-6_f64;
+    while h <= 0.05 * (1.0 + 1e-12) {
+        let o = design_observer(&m, &Sensors::DEFAULT, &NoiseLevels::DEFAULT, h)
+            .unwrap_or_else(|e| panic!("h = {h}: {e}"));
+        assert!(o.poles[0].norm() < 1.0);
+        h *= 1.5;
+    }
+    design_observer(&m, &Sensors::DEFAULT, &NoiseLevels::DEFAULT, 0.05).expect("h = 50 ms");
+}
