@@ -460,7 +460,7 @@ impl Observer {
         if h < MIN_DESIGN_STEP {
             return Ok(());
         }
-        if !(h <= MAX_STEP) {
+        if h > MAX_STEP {
             return Err(format!(
                 "observer mode: the step size {h} s is longer than {MAX_STEP} s (the estimator \
                  runs sub-steps of at most {MAX_DESIGN_STEP} s)"
