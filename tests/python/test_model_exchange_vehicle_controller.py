@@ -222,13 +222,18 @@ def test_controller_jacobian_is_the_gain(tmp_path):
         K = np.array([[me.fmu.getReal([me.vr[f"K[{r + 1},{c + 1}]"]])[0] for c in range(10)]
                       for r in range(3)])
         inputs = [v.valueReference for v in me.md.modelVariables if v.causality == "input"]
-        forces = [v.valueReference for v in me.md.modelVariables
-                  if v.causality == "output" and v.type == "Real"]
+        forces = [me.vr[n] for n in ("Fx", "Fz", "My")]
         J = _dd(me, forces, inputs)
         T = np.zeros((10, 3))
         T[0, 0] = T[1, 1] = T[2, 2] = T[3, 2] = 1.0  # x1 <- xs, z1 <- zs, theta1, theta2 <- thetas
-        ref = np.hstack([-K, K @ T])
+        # the 13 full-state inputs, then the observer-mode inputs (seat accelerations, seat
+        # loads), on which the forces do not depend in full-state mode
+        ref = np.hstack([-K, K @ T, np.zeros((3, len(inputs) - 13))])
         assert np.max(np.abs(J - ref)) <= 1e-12 * np.max(np.abs(K))
+        # the other Real outputs (the observer's estimates) depend on no input
+        others = [v.valueReference for v in me.md.modelVariables if v.causality == "output"
+                  and v.type == "Real" and v.name not in ("Fx", "Fz", "My")]
+        assert np.all(_dd(me, others, inputs) == 0.0)
     finally:
         me.close()
 
