@@ -550,7 +550,12 @@ impl<M: Model> Instance<M> {
         if self.model.is_some() && !self.model_stale {
             return Ok(());
         }
-        match M::initialize(&self.table.refs, &mut self.values) {
+        let built = M::initialize(&self.table.refs, &mut self.values).and_then(|model| {
+            model
+                .check_interface(&self.table.refs, &self.values, self.interface)
+                .map(|()| model)
+        });
+        match built {
             Ok(mut model) => {
                 // The outputs at the FMU's clock (a time-varying model such as a road).
                 model.calculate_outputs(&self.table.refs, &mut self.values, self.time);

@@ -142,6 +142,19 @@ pub trait Model: Sized + Clone + Send + 'static {
         h: f64,
     ) -> Result<(), String>;
 
+    /// Whether the model, as built from `values` by [`Model::initialize`], can run under
+    /// `interface` (a parameter may select a mode one interface cannot serve, e.g. a
+    /// discrete-time estimator that only a Co-Simulation step advances). An `Err` is a message
+    /// naming the parameter; the layer refuses initialization with it. Default: both.
+    fn check_interface(
+        &self,
+        _vars: &Self::Vars,
+        _values: &[f64],
+        _interface: crate::machine::Interface,
+    ) -> Result<(), String> {
+        Ok(())
+    }
+
     /// ME: writes the continuous states (the order of [`Model::state_vars`]) into `x`.
     fn continuous_states(&self, _x: &mut [f64]) {}
 
