@@ -65,6 +65,10 @@ pub struct MeExports {
     pub set_continuous_states: unsafe extern "C" fn(fmi2Component, *const f64, usize) -> fmi2Status,
     /// `fmi2GetDerivatives`.
     pub get_derivatives: unsafe extern "C" fn(fmi2Component, *mut f64, usize) -> fmi2Status,
+    /// `fmi2GetEventIndicators`.
+    pub get_event_indicators: unsafe extern "C" fn(fmi2Component, *mut f64, usize) -> fmi2Status,
+    /// `fmi2EnterEventMode`.
+    pub enter_event_mode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
 }
 
 /// One initialised instance driven through the exported functions.
@@ -180,6 +184,49 @@ impl MeDriver {
         let s = unsafe { (self.me.get_derivatives)(self.fmu.c, dx.as_mut_ptr(), dx.len()) };
         assert_eq!(s, FMI2_OK, "fmi2GetDerivatives");
     }
+
+    /// `fmi2GetEventIndicators`; asserts OK.
+    pub fn event_indicators(&mut self, z: &mut [f64]) {
+        // SAFETY: live component, an array of z.len() elements.
+        let s = unsafe { (self.me.get_event_indicators)(self.fmu.c, z.as_mut_ptr(), z.len()) };
+        assert_eq!(s, FMI2_OK, "fmi2GetEventIndicators");
+    }
+
+    /// Sets Reals (e.g. tunable parameters) in event mode: fmi2EnterEventMode, fmi2SetReal,
+    /// fmi2NewDiscreteStates, fmi2EnterContinuousTimeMode.
+    pub fn set_in_event_mode(&mut self, vrs: &[u32], values: &[f64]) {
+        let mut info = fmi2EventInfo::default();
+        // SAFETY: live component, a valid event-info struct.
+        unsafe { assert_eq!((self.me.enter_event_mode)(self.fmu.c), FMI2_OK) };
+        self.fmu.set(vrs, values);
+        // SAFETY: as above.
+        unsafe {
+            assert_eq!(
+                (self.me.new_discrete_states)(self.fmu.c, &mut info),
+                FMI2_OK
+            );
+            assert_eq!((self.me.enter_continuous_time_mode)(self.fmu.c), FMI2_OK);
+        }
+    }
+
+    /// An event iteration as a master does it at a located state event: fmi2EnterEventMode,
+    /// fmi2NewDiscreteStates (once: the FMU never asks for another), fmi2EnterContinuousTimeMode.
+    pub fn handle_event(&mut self) {
+        let mut info = fmi2EventInfo::default();
+        // SAFETY: live component, a valid event-info struct.
+        unsafe {
+            assert_eq!((self.me.enter_event_mode)(self.fmu.c), FMI2_OK);
+            assert_eq!(
+                (self.me.new_discrete_states)(self.fmu.c, &mut info),
+                FMI2_OK
+            );
+            assert_eq!(
+                info.new_discrete_states_needed, 0,
+                "one event iteration suffices"
+            );
+            assert_eq!((self.me.enter_continuous_time_mode)(self.fmu.c), FMI2_OK);
+        }
+    }
 }
 
 /// The [`Exports`] and [`MeExports`] of an FMU crate's `fmi2_exports` module.
@@ -204,6 +251,8 @@ macro_rules! exports_of {
                 set_time: fmu::fmi2SetTime,
                 set_continuous_states: fmu::fmi2SetContinuousStates,
                 get_derivatives: fmu::fmi2GetDerivatives,
+                get_event_indicators: fmu::fmi2GetEventIndicators,
+                enter_event_mode: fmu::fmi2EnterEventMode,
             },
         )
     }};
