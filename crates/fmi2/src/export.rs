@@ -49,6 +49,31 @@ pub struct Component<M: Model> {
     instance: Instance<M>,
 }
 
+impl<M: Model> Component<M> {
+    /// Boxes a new instance as the pointer handed to the master (`fmi2Component`,
+    /// `fmi3Instance`).
+    pub(crate) fn boxed(instance: Instance<M>) -> fmi2Component {
+        Box::into_raw(Box::new(Component {
+            magic: <M as Magic>::COMPONENT,
+            instance,
+        })) as fmi2Component
+    }
+}
+
+/// The interface of the instance behind `c`, or `None` for NULL or a pointer that is not a
+/// live component of model `M` (what [`with_instance`] would refuse).
+///
+/// # Safety
+/// `c` must be NULL or a pointer returned by an instantiate function of `M` and not yet freed.
+pub(crate) unsafe fn interface_of<M: Model>(c: fmi2Component) -> Option<Interface> {
+    if c.is_null() {
+        return None;
+    }
+    // SAFETY: caller contract.
+    let component = unsafe { &*(c as *const Component<M>) };
+    (component.magic == <M as Magic>::COMPONENT).then(|| component.instance.interface())
+}
+
 /// What an `fmi2FMUstate` points to. `repr(C)`: the magic is the first field whatever `M`.
 #[repr(C)]
 pub struct StateBox<M: Model> {
@@ -61,7 +86,7 @@ pub struct StateBox<M: Model> {
     serialized: Option<Vec<u8>>,
 }
 
-fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+pub(crate) fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
         (*s).to_string()
     } else if let Some(s) = payload.downcast_ref::<String>() {
@@ -75,7 +100,7 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 ///
 /// # Safety
 /// `c` must be NULL or a pointer returned by `instantiate::<M>` and not yet freed.
-unsafe fn with_instance<M: Model>(
+pub(crate) unsafe fn with_instance<M: Model>(
     c: fmi2Component,
     function: &str,
     which: Function,
@@ -122,7 +147,7 @@ unsafe fn with_instance<M: Model>(
 ///
 /// # Safety
 /// When `n > 0` and `p` is not NULL, `p` must point to `n` valid elements.
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -137,7 +162,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
 ///
 /// # Safety
 /// When `n > 0` and `p` is not NULL, `p` must point to `n` valid, writable elements.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {
@@ -148,7 +173,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     }
 }
 
-fn null_argument(instance: &Instance<impl Model>, function: &str, name: &str) -> Status {
+pub(crate) fn null_argument(instance: &Instance<impl Model>, function: &str, name: &str) -> Status {
     instance
         .log
         .error(&format!("{function}: argument {name} must not be NULL"))
@@ -158,7 +183,7 @@ fn null_argument(instance: &Instance<impl Model>, function: &str, name: &str) ->
 ///
 /// # Safety
 /// `s` must be NULL or a NUL-terminated string.
-unsafe fn c_str(s: *const c_char) -> Option<String> {
+pub(crate) unsafe fn c_str(s: *const c_char) -> Option<String> {
     if s.is_null() {
         None
     } else {
@@ -262,10 +287,7 @@ pub unsafe fn instantiate<M: Model>(
             interface.name(),
             resources.as_deref().unwrap_or("(none)")
         ));
-        Box::into_raw(Box::new(Component {
-            magic: <M as Magic>::COMPONENT,
-            instance,
-        })) as fmi2Component
+        Component::boxed(instance)
     }));
     result.unwrap_or(ptr::null_mut())
 }
@@ -1225,7 +1247,9 @@ macro_rules! fmi2_model_exchange_symbols {
 /// [`crate::Description`].
 ///
 /// `seatvib_fmi2::export_fmu!(MyModel);` exports the 34 common and Co-Simulation functions and
-/// the 10 Model Exchange ones (one binary serves both interfaces; a model without
+/// the 10 Model Exchange ones of FMI 2.0, and the FMI 3.0 functions of [`crate::fmi3`]
+/// (`fmi3_exports`: all of fmi3Functions.h but scheduled execution's
+/// `fmi3ActivateModelPartition`) (one binary serves both interfaces; a model without
 /// [`crate::Capabilities::model_exchange`] refuses an ME `fmi2Instantiate`).
 /// Every FMU of this workspace declares both interfaces, so the exported symbols are exactly
 /// those of the declared interfaces (the ELF check of the shipped binaries requires it). A
@@ -1276,6 +1300,27 @@ macro_rules! export_fmu {
 
             $crate::fmi2_common_symbols!();
             $($interface)*
+        }
+
+        /// The FMI 3.0 functions (fmi3Functions.h), on the same instances' layer.
+        #[allow(missing_docs)]
+        pub mod fmi3_exports {
+            use super::*;
+            use std::os::raw::c_char;
+            use $crate::export as x2;
+            use $crate::fmi3::export as x3;
+            use $crate::fmi3::ffi::*;
+            use $crate::instance::Kind;
+            use $crate::machine::{Function, Interface};
+            type M = $model;
+            const CAPS: $crate::Capabilities = <M as $crate::Model>::CAPABILITIES;
+
+            #[no_mangle]
+            pub extern "C" fn fmi3GetVersion() -> *const c_char {
+                x3::get_version()
+            }
+
+            $crate::fmi3_all_symbols!();
         }
     };
 }

@@ -64,9 +64,16 @@ const CAT_WARNING: usize = 1;
 const CAT_EVENTS: usize = 2;
 const CAT_ALL: usize = 3;
 
+/// The master's logging callback: FMI 2.0 (variadic, with the instance name) or FMI 3.0.
+#[derive(Clone, Copy)]
+enum Callback {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(crate::fmi3::ffi::fmi3LogMessageCallback),
+}
+
 /// The master's logger and the per-category switches.
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Callback,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     logging_on: bool,
@@ -74,7 +81,7 @@ pub struct Logger {
 }
 
 impl Logger {
-    /// Wraps the master's callback (which may be absent).
+    /// Wraps the master's FMI 2.0 callback (which may be absent).
     pub fn new(
         callback: fmi2CallbackLogger,
         environment: fmi2ComponentEnvironment,
@@ -82,7 +89,7 @@ impl Logger {
         logging_on: bool,
     ) -> Self {
         Logger {
-            callback,
+            callback: Callback::Fmi2(callback),
             environment,
             instance_name: to_cstring(instance_name),
             logging_on,
@@ -90,29 +97,73 @@ impl Logger {
         }
     }
 
+    /// Wraps the master's FMI 3.0 `logMessage` callback (which may be absent). Messages are
+    /// written with the FMI 2.0 names of the shared layer and rewritten to the FMI 3.0 names
+    /// ([`crate::fmi3::fmi3_names`]) when emitted.
+    pub fn new_fmi3(
+        callback: crate::fmi3::ffi::fmi3LogMessageCallback,
+        environment: crate::fmi3::ffi::fmi3InstanceEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Logger {
+            callback: Callback::Fmi3(callback),
+            environment,
+            instance_name: to_cstring(instance_name),
+            logging_on,
+            categories: [true; 4],
+        }
+    }
+
+    fn has_callback(&self) -> bool {
+        match self.callback {
+            Callback::Fmi2(c) => c.is_some(),
+            Callback::Fmi3(c) => c.is_some(),
+        }
+    }
+
     fn emit(&self, status: Status, category: usize, message: &str) {
-        let Some(callback) = self.callback else {
+        if !self.has_callback() {
             return;
-        };
+        }
         let always = matches!(status, Status::Error | Status::Fatal);
         if !always && !(self.logging_on && (self.categories[category] || self.categories[CAT_ALL]))
         {
             return;
         }
         let category = to_cstring(LOG_CATEGORIES[category].0);
-        let message = to_cstring(message);
-        // SAFETY: the callback comes from the master's fmi2CallbackFunctions; every string is
-        // a valid NUL-terminated C string that lives across the call, and the format is "%s"
-        // so a '%' in the message is printed, not interpreted.
-        unsafe {
-            callback(
-                self.environment,
-                self.instance_name.as_ptr(),
-                status.raw(),
-                category.as_ptr(),
-                c"%s".as_ptr(),
-                message.as_ptr(),
-            );
+        match self.callback {
+            Callback::Fmi2(Some(callback)) => {
+                let message = to_cstring(message);
+                // SAFETY: the callback comes from the master's fmi2CallbackFunctions; every
+                // string is a valid NUL-terminated C string that lives across the call, and the
+                // format is "%s" so a '%' in the message is printed, not interpreted.
+                unsafe {
+                    callback(
+                        self.environment,
+                        self.instance_name.as_ptr(),
+                        status.raw(),
+                        category.as_ptr(),
+                        c"%s".as_ptr(),
+                        message.as_ptr(),
+                    );
+                }
+            }
+            Callback::Fmi3(Some(callback)) => {
+                let message = to_cstring(&crate::fmi3::fmi3_names(message));
+                // SAFETY: the callback is the master's fmi3LogMessageCallback; both strings are
+                // valid NUL-terminated C strings that live across the call (FMI 3.0 passes the
+                // message as is, no format).
+                unsafe {
+                    callback(
+                        self.environment,
+                        status.raw(),
+                        category.as_ptr(),
+                        message.as_ptr(),
+                    );
+                }
+            }
+            _ => {}
         }
     }
 
@@ -141,7 +192,7 @@ impl Logger {
 
     /// Whether per-call tracing (`logAll`) is on; checked before formatting a trace.
     pub fn tracing(&self) -> bool {
-        self.callback.is_some() && self.logging_on && self.categories[CAT_ALL]
+        self.has_callback() && self.logging_on && self.categories[CAT_ALL]
     }
 
     /// Logs a trace line (`logAll`).
@@ -1202,8 +1253,13 @@ pub enum Kind {
     Real,
     /// `fmi2GetInteger` / `fmi2SetInteger` (Integer and Enumeration variables).
     Integer,
-    /// `fmi2GetBoolean` / `fmi2SetBoolean`.
+    /// `fmi2GetBoolean` / `fmi2SetBoolean`, `fmi3GetBoolean` / `fmi3SetBoolean`.
     Boolean,
+    /// `fmi3GetInt32` / `fmi3SetInt32`: Integer variables only.
+    Int32,
+    /// `fmi3GetInt64` / `fmi3SetInt64`: Enumeration variables (FMI 3.0 reads and writes them
+    /// as Int64).
+    Int64,
 }
 
 impl Kind {
@@ -1214,6 +1270,8 @@ impl Kind {
                 | (Kind::Integer, VarType::Integer)
                 | (Kind::Integer, VarType::Enumeration(_))
                 | (Kind::Boolean, VarType::Boolean)
+                | (Kind::Int32, VarType::Integer)
+                | (Kind::Int64, VarType::Enumeration(_))
         )
     }
 
@@ -1222,6 +1280,8 @@ impl Kind {
             Kind::Real => "Real",
             Kind::Integer => "Integer",
             Kind::Boolean => "Boolean",
+            Kind::Int32 => "Int32",
+            Kind::Int64 => "Int64 (Enumeration)",
         }
     }
 }

@@ -1,4 +1,6 @@
-//! The FMI 2.0 Co-Simulation export layer of seatvib.
+//! The FMI 2.0 and FMI 3.0 export layer of seatvib (Co-Simulation and Model Exchange).
+//!
+//! FMI 3.0 ([`fmi3`]) is a second C API over the same instances, checks and state machine.
 //!
 //! This is the only crate in the workspace with `extern "C"`, raw pointers and the FMI state
 //! machine. An FMU crate implements the small [`Model`] trait (its variable table and its model
@@ -27,6 +29,7 @@ pub use vars::{Causality, EnumType, Initial, TableBuilder, VarType, Variability,
 
 pub mod export;
 pub mod ffi;
+pub mod fmi3;
 pub mod instance;
 pub mod machine;
 pub mod serial;

@@ -1,5 +1,17 @@
-//! The FMI 2.0 state machines of both interfaces, as data: one table from (interface,
-//! function) to the states the function may be called in, and one transition function.
+//! The FMI 2.0 and FMI 3.0 state machines of both interfaces, as data: one table from
+//! (interface, function) to the states the function may be called in, and one transition
+//! function.
+//!
+//! FMI 3.0 (sections 3.2 and 4.2 of the 3.0 standard) uses the same states for what this layer
+//! supports: Instantiated, Initialization Mode, Event Mode and Continuous-Time Mode (ME), Step
+//! Mode (CS, the [`State::StepComplete`] bit), Terminated. Its extra states (Configuration,
+//! Reconfiguration, Clock Activation, Intermediate Update Mode, CS Event Mode) are never
+//! entered: the functions that lead there are [`Function::Unsupported`] and refused with the
+//! reason. An FMI 3.0 function maps onto the row of its FMI 2.0 counterpart
+//! (`fmi3EnterInitializationMode` = `fmi2SetupExperiment` + `fmi2EnterInitializationMode`,
+//! `fmi3UpdateDiscreteStates` = `fmi2NewDiscreteStates`, `fmi3GetContinuousStateDerivatives`
+//! = `fmi2GetDerivatives`, `fmi3GetAdjointDerivative` = `fmi2GetDirectionalDerivative`);
+//! the two FMI 3.0-only rows are [`Function::GetNumberOf`] and [`Function::Unsupported`].
 //!
 //! The interface (Model Exchange or Co-Simulation) is recorded on the instance at
 //! `fmi2Instantiate`. Like the Reference-FMUs (`src/fmi2Functions.c`, the `MASK_fmi2*`
@@ -157,6 +169,12 @@ pub enum Function {
     GetEventIndicators,
     GetContinuousStates,
     GetNominalsOfContinuousStates,
+    /// FMI 3.0 ME: `fmi3GetNumberOfContinuousStates`, `fmi3GetNumberOfEventIndicators`.
+    GetNumberOf,
+    /// FMI 3.0: a function of the API this FMU declares unsupported (clocks, configuration
+    /// mode, per-element dependencies, event mode and early return in CS, output
+    /// derivatives): allowed in every live state, so the caller always gets the reason.
+    Unsupported,
 }
 
 const INST: u32 = State::Instantiated as u32;
@@ -176,7 +194,7 @@ pub const fn allowed(interface: Interface, function: Function) -> u32 {
     use Function as F;
     let me = matches!(interface, Interface::ModelExchange);
     match function {
-        F::SetDebugLogging | F::Reset | F::FmuState => LIVE,
+        F::SetDebugLogging | F::Reset | F::FmuState | F::Unsupported => LIVE,
         F::SetupExperiment | F::EnterInitializationMode => INST,
         F::ExitInitializationMode => INIT,
         F::Terminate => {
@@ -261,6 +279,13 @@ pub const fn allowed(interface: Interface, function: Function) -> u32 {
                 0
             }
         }
+        F::GetNumberOf => {
+            if me {
+                INST | INIT | EVENT | CONT | TERM | ERR
+            } else {
+                0
+            }
+        }
     }
 }
 
@@ -312,6 +337,23 @@ mod tests {
         ] {
             assert_eq!(allowed(Interface::CoSimulation, f), 0);
         }
+    }
+
+    #[test]
+    fn fmi3_rows() {
+        for interface in [Interface::ModelExchange, Interface::CoSimulation] {
+            // The reason of a refusal is always reachable, but not after a panic.
+            let mask = allowed(interface, Function::Unsupported);
+            assert_eq!(mask & State::Fatal.bit(), 0);
+            for s in State::ALL.into_iter().filter(|s| *s != State::Fatal) {
+                assert_ne!(mask & s.bit(), 0, "{s:?}");
+            }
+        }
+        assert_eq!(allowed(Interface::CoSimulation, Function::GetNumberOf), 0);
+        assert_ne!(
+            allowed(Interface::ModelExchange, Function::GetNumberOf) & State::Instantiated.bit(),
+            0
+        );
     }
 
     #[test]
