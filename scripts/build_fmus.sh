@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Builds the seatvib FMUs and packages them as FMI 2.0 Co-Simulation archives.
+# Builds the seatvib FMUs and packages them as FMI 2.0 and FMI 3.0 (CS + ME) archives.
 #
-#   scripts/build_fmus.sh            -> build/fmus/<ModelIdentifier>.fmu, one per FMU (shipped)
-#   scripts/build_fmus.sh --native   -> build/fmus-native/<ModelIdentifier>.fmu (comparison only)
+#   scripts/build_fmus.sh            -> build/fmus/<ModelIdentifier>.fmu (FMI 2.0) and
+#                                       build/fmus/fmi3/<ModelIdentifier>.fmu (FMI 3.0), shipped
+#   scripts/build_fmus.sh --native   -> build/fmus-native/[fmi3/]<ModelIdentifier>.fmu (comparison only)
+#
+# Both archives of an FMU hold the same shared library (one build, one ELF check): it exports
+# the fmi2* and the fmi3* functions.
 #
 # The FMUs are those of modelDescription/fmus.txt (the one list), read through
 # `seatvib-fmu list --crates`.
@@ -96,6 +100,8 @@ for entry in "${entries[@]}"; do
     crate="${entry#* }"
     "$fmu_tool" package "$id" --lib "$lib_dir/lib${crate//-/_}.so" --out "$out"
     fmu_files+=("$out/$id.fmu")
+    # The FMI 3.0 archive of the same library (it exports the fmi2 and the fmi3 functions).
+    "$fmu_tool" package "$id" --fmi 3 --lib "$lib_dir/lib${crate//-/_}.so" --out "$out/fmi3"
 done
 
 if [ "$mode" = native ]; then

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The release bundle: dist/seatvib-<version>/ with the four shipped .fmu (glibc 2.17 Linux
-# binaries, reproducible archives), the .ssp files of the coupled systems (python -m seatvib.ssp),
+# The release bundle: dist/seatvib-<version>/ with the four shipped .fmu (FMI 2.0; glibc 2.17
+# Linux binaries, reproducible archives), their FMI 3.0 archives in fmi3/ (the same binaries), the .ssp files of the coupled systems (python -m seatvib.ssp),
 # a short user README (scripts/release/README.md) and SHA256SUMS.
 #
 #   bash scripts/release.sh          -> dist/seatvib-<version>/ (dist/ is git-ignored)
@@ -22,13 +22,14 @@ out="$ROOT/dist/seatvib-$version"
 
 bash scripts/setup.sh
 bash scripts/build_fmus.sh
-cargo run --quiet -p seatvib-elf-check --bin fmu-elf-check -- build/fmus
+cargo run --quiet -p seatvib-elf-check --bin fmu-elf-check -- build/fmus build/fmus/fmi3
 
 rm -rf "$out"
-mkdir -p "$out/ssp"
+mkdir -p "$out/ssp" "$out/fmi3"
 mapfile -t ids < <(awk '!/^#/ && NF { print $1 }' modelDescription/fmus.txt)
 for id in "${ids[@]}"; do
     cp "build/fmus/$id.fmu" "$out/"
+    cp "build/fmus/fmi3/$id.fmu" "$out/fmi3/"
 done
 .venv/bin/python -m seatvib.ssp --fmu-dir build/fmus --out "$out/ssp"
 sed "s/@VERSION@/$version/g" scripts/release/README.md >"$out/README.md"

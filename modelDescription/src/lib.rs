@@ -6,6 +6,7 @@
 //!   ranges, units, display units, enumeration types, dependencies; the GUID matches the table).
 //! - [`render`]: writes a complete, schema-valid `modelDescription.xml` for a Co-Simulation-only
 //!   FMU from a checked description. It refuses an invalid one.
+//! - [`render3`]: the same for FMI 3.0 (Co-Simulation and Model Exchange).
 //! - [`documentation`]: writes the self-contained `documentation/index.html`.
 //! - [`package`]: assembles the `.fmu` zip archive (model description, shared library,
 //!   documentation).
@@ -15,8 +16,7 @@
 //! `package`).
 //!
 //! What it is not for: it never reads XML (masters and checkers do that), knows nothing of the
-//! C API or the model math (see `seatvib-fmi2` and the FMU crates), and writes no ModelExchange
-//! description.
+//! C API or the model math (see `seatvib-fmi2` and the FMU crates).
 
 use seatvib_fmi2::Description;
 
@@ -25,10 +25,12 @@ mod doc;
 pub mod fmus;
 pub mod package;
 mod xml;
+mod xml3;
 
 pub use check::check;
 pub use doc::documentation;
 pub use xml::{format_f64, render};
+pub use xml3::render3;
 
 /// The `generationDateAndTime` of the committed copies `modelDescription/<ID>.xml`: fixed, so
 /// regenerating them is reproducible and a test can compare byte for byte.
@@ -41,6 +43,12 @@ pub use seatvib_fmi2::LOG_CATEGORIES;
 /// `generationTool` attribute: `"seatvib <version>"`.
 pub fn generation_tool() -> String {
     format!("seatvib {}", env!("CARGO_PKG_VERSION"))
+}
+
+/// Renders the committed copy of a description's FMI 3.0 modelDescription.xml (with
+/// [`COMMITTED_DATE`]): `modelDescription/fmi3/<ID>.xml`.
+pub fn render_committed3(desc: &Description) -> Result<String, String> {
+    render3(desc, COMMITTED_DATE)
 }
 
 /// Renders the committed copy of a description (with [`COMMITTED_DATE`]).

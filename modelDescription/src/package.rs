@@ -275,6 +275,52 @@ pub fn write_fmu_with(
         }
         entries.push((name, bytes, 0o755));
     }
+    write_archive(entries, id, out_dir, unix_time)
+}
+
+/// The platform folder of the shared library in an FMI 3.0 archive (FMI 3.0 section 2.5.1.1:
+/// `<architecture>-<operating system>`).
+pub const PLATFORM3: &str = "x86_64-linux";
+
+/// Writes the FMI 3.0 archive `<out_dir>/<modelIdentifier>.fmu` and returns its path: the FMI
+/// 3.0 modelDescription.xml ([`crate::render3`]), the same shared library as the FMI 2.0
+/// archive (it exports the fmi2 and the fmi3 functions) as
+/// `binaries/x86_64-linux/<modelIdentifier>.so`, and the documentation. Same stamping and
+/// atomic write as [`write_fmu_with`].
+pub fn write_fmu3(
+    desc: &Description,
+    extra_html: &str,
+    lib: &Path,
+    out_dir: &Path,
+    unix_time: i64,
+) -> Result<PathBuf, String> {
+    let date = date_time_from_unix(unix_time);
+    let xml = crate::render3(desc, &date).map_err(|e| {
+        format!(
+            "invalid description of {}:\n{e}",
+            desc.info.model_identifier
+        )
+    })?;
+    let html = crate::documentation(desc, extra_html);
+    let so = fs::read(lib).map_err(|e| format!("cannot read library {}: {e}", lib.display()))?;
+    check_shared_object(lib, &so)?;
+    let id = desc.info.model_identifier;
+    let entries: Vec<(String, Vec<u8>, u32)> = vec![
+        ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
+        (format!("binaries/{PLATFORM3}/{id}.so"), so, 0o755),
+        ("documentation/index.html".into(), html.into_bytes(), 0o644),
+    ];
+    write_archive(entries, id, out_dir, unix_time)
+}
+
+/// Zips `entries` (name, bytes, unix mode), sorted by name and stamped with `unix_time`, to
+/// `<out_dir>/<id>.fmu` through a temporary file.
+fn write_archive(
+    mut entries: Vec<(String, Vec<u8>, u32)>,
+    id: &str,
+    out_dir: &Path,
+    unix_time: i64,
+) -> Result<PathBuf, String> {
     entries.sort_by(|a, b| a.0.cmp(&b.0));
 
     fs::create_dir_all(out_dir)

@@ -40,26 +40,26 @@ pub(crate) fn escape(s: &str) -> String {
 }
 
 /// An element's attributes, written in insertion order.
-struct Attrs(String);
+pub(crate) struct Attrs(pub(crate) String);
 
 impl Attrs {
-    fn new() -> Self {
+    pub(crate) fn new() -> Self {
         Attrs(String::new())
     }
 
-    fn add(&mut self, name: &str, value: &str) -> &mut Self {
+    pub(crate) fn add(&mut self, name: &str, value: &str) -> &mut Self {
         let _ = write!(self.0, " {name}=\"{}\"", escape(value));
         self
     }
 
-    fn opt(&mut self, name: &str, value: &str) -> &mut Self {
+    pub(crate) fn opt(&mut self, name: &str, value: &str) -> &mut Self {
         if !value.is_empty() {
             self.add(name, value);
         }
         self
     }
 
-    fn num(&mut self, name: &str, value: f64) -> &mut Self {
+    pub(crate) fn num(&mut self, name: &str, value: f64) -> &mut Self {
         if let Some(text) = format_f64(value) {
             self.add(name, &text);
         }
@@ -173,9 +173,15 @@ pub fn render(desc: &Description, generation_date_and_time: &str) -> Result<Stri
 }
 
 fn render_units(desc: &Description, x: &mut String) {
+    render_units_with(desc, &[], x);
+}
+
+/// `<UnitDefinitions>` of the units the variables use, plus `also` (units of variables that
+/// are not in the table, such as FMI 3.0's `time`).
+pub(crate) fn render_units_with(desc: &Description, also: &[&str], x: &mut String) {
     let used: Vec<&units::Unit> = units::UNITS
         .iter()
-        .filter(|u| desc.variables.iter().any(|v| v.unit == Some(u.name)))
+        .filter(|u| also.contains(&u.name) || desc.variables.iter().any(|v| v.unit == Some(u.name)))
         .collect();
     if used.is_empty() {
         return;
@@ -298,7 +304,7 @@ fn dependency_attrs(a: &mut Attrs, deps: &[usize]) {
 
 /// The direct dependencies of variable `i` on the inputs and (ME) the continuous states,
 /// sorted.
-fn continuous_dependencies(desc: &Description, i: usize) -> Vec<usize> {
+pub(crate) fn continuous_dependencies(desc: &Description, i: usize) -> Vec<usize> {
     let mut deps = desc.variables[i].depends_on.clone();
     if let Some(states) = desc.state_dependencies.get(i) {
         deps.extend_from_slice(states);

@@ -5,8 +5,9 @@ package work on the instances made here).
 * `open_instance(fmu, name, interface)`: dispatches on the modelDescription's ``fmiVersion`` and
   the interface. FMI 2.0 Co-Simulation -> `Slave` (fmpy ``FMU2Slave``: ``step``), FMI 2.0 Model
   Exchange -> `MEInstance` (fmpy ``FMU2Model``: time, continuous states, derivatives, event
-  indicators, the event-mode calls). FMI 3.0 raises NotImplementedError for now (the dispatch
-  is where an ``FMU3Slave`` / ``FMU3Model`` wrapper goes).
+  indicators, the event-mode calls). FMI 3.0 Co-Simulation -> `Slave3` (fmpy ``FMU3Slave``,
+  fmi3DoStep), FMI 3.0 Model Exchange -> `MEInstance3` (fmpy ``FMU3Model``): the same methods,
+  so the master loops of `seatvib.master` run either standard unchanged.
 * Both share `FmuInstance`: the lifecycle (``instantiate``, ``initialize``, ``start``, ``free``,
   a context manager), values by name with their FMI types (``set``, ``get``, ``set_values``) and
   fast access through preallocated ctypes `Port` arrays (``put``, ``fetch``: fmi2SetReal /
@@ -32,6 +33,7 @@ import numpy as np
 import fmpy
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Model, FMU2Slave
+from fmpy.fmi3 import FMU3Model, FMU3Slave
 
 FMI2_WARNING = 1
 BUILD_HINT = "build and package the FMUs first: bash scripts/build_fmus.sh"
@@ -159,11 +161,14 @@ class FmuInstance:
             modelIdentifier=model_identifier(fmu, self.interface),
             instanceName=name,
         )
+        self._bind()
+        self.instantiated = False
+        self.freed = False
+
+    def _bind(self):
         fn = self.fmu._functions
         self._set = fn["fmi2SetReal"]
         self._get = fn["fmi2GetReal"]
-        self.instantiated = False
-        self.freed = False
 
     # lifecycle
     def instantiate(self) -> "FmuInstance":
@@ -335,6 +340,86 @@ class MEInstance(FmuInstance):
         return bool(enter_event_mode)
 
 
+class _Fmi3:
+    """What an FMI 3.0 instance does differently from FMI 2.0 (mixed into `Slave3` and
+    `MEInstance3`): the experiment goes with fmi3EnterInitializationMode, values are Float64,
+    Int32, Int64 (Enumerations) and Boolean, and the fast ports call fmi3SetFloat64 /
+    fmi3GetFloat64. `callbacks` is an fmpy ``logMessage`` function (instance environment,
+    status, category, message) or None for fmpy's printer."""
+
+    def _bind(self):
+        fn = self.fmu._functions
+        set64, get64 = fn["fmi3SetFloat64"], fn["fmi3GetFloat64"]
+        self._set = lambda c, vr, n, val: set64(c, vr, n, val, n)
+        self._get = lambda c, vr, n, val: get64(c, vr, n, val, n)
+
+    def instantiate(self):
+        self.fmu.instantiate(loggingOn=self.logging_on, logMessage=self.callbacks)
+        self.instantiated = True
+        return self
+
+    def initialize(self, params: dict | None = None, t0: float = 0.0):
+        self.fmu.enterInitializationMode(startTime=t0)
+        if params:
+            self.set_values(params)
+        self.fmu.exitInitializationMode()
+        return self
+
+    def set(self, names, values):
+        typed: dict[str, tuple[list, list]] = {k: ([], []) for k in ("Float64", "Boolean", "Int32", "Enumeration")}
+        for name, value in zip(names, values):
+            kind = self.type[name]
+            if kind not in typed:
+                raise TypeError(f"{self.name}: {name} is a {kind} variable, not settable here")
+            typed[kind][0].append(self.vr[name])
+            typed[kind][1].append(value)
+        for kind, setter, convert in (("Float64", self.fmu.setFloat64, float), ("Boolean", self.fmu.setBoolean, bool),
+                                      ("Int32", self.fmu.setInt32, int), ("Enumeration", self.fmu.setInt64, int)):
+            vr, v = typed[kind]
+            if vr:
+                setter(vr, [convert(x) for x in v])
+
+    def get(self, names) -> np.ndarray:
+        return np.array(self.fmu.getFloat64(self.vrs(names)), dtype=float)
+
+
+class Slave3(_Fmi3, Slave):
+    """An FMI 3.0 Co-Simulation instance (fmpy FMU3Slave): `step` is fmi3DoStep."""
+
+    _fmpy_class = FMU3Slave
+
+    def __init__(self, fmu, name: str = "instance", callbacks=None, logging_on: bool = False):
+        FmuInstance.__init__(self, fmu, name, callbacks, logging_on)
+        self._step3 = self.fmu._functions["fmi3DoStep"]
+        self._flags = [ctypes.c_bool() for _ in range(3)]
+        self._last = ctypes.c_double()
+
+    def step(self, t: float, h: float):
+        event, term, early = (ctypes.byref(f) for f in self._flags)
+        st = self._step3(self.fmu.component, t, h, True, event, term, early, ctypes.byref(self._last))
+        if st > FMI2_WARNING:
+            raise FMICallException(function="fmi3DoStep", status=st)
+
+
+class MEInstance3(_Fmi3, MEInstance):
+    """An FMI 3.0 Model Exchange instance (fmpy FMU3Model), with `MEInstance`'s methods."""
+
+    _fmpy_class = FMU3Model
+
+    def derivatives(self) -> np.ndarray:
+        self.fmu.getContinuousStateDerivatives(self._x, self.nx)
+        return np.array(self._x[: self.nx])
+
+    def new_discrete_states(self):
+        """fmi3UpdateDiscreteStates until no further update is needed."""
+        while True:
+            needed, terminate, *_ = self.fmu.updateDiscreteStates()
+            if terminate:
+                raise RuntimeError(f"{self.name}: the FMU requested termination at an event")
+            if not needed:
+                return
+
+
 def open_instance(fmu, name: str = "instance", interface: str = CO_SIMULATION, callbacks=None,
                   logging_on: bool = False) -> FmuInstance:
     """An instance of `fmu` for `interface` ("CoSimulation" or "ModelExchange"), not yet
@@ -343,17 +428,17 @@ def open_instance(fmu, name: str = "instance", interface: str = CO_SIMULATION, c
     if interface not in INTERFACES:
         raise ValueError(f"interface must be one of {INTERFACES}, got {interface!r}")
     md = model_description(fmu)
-    if md.fmiVersion.startswith("3."):
-        raise NotImplementedError(f"{fmu}: FMI {md.fmiVersion} instances are not supported yet "
-                                  "(the seatvib FMUs are FMI 2.0)")
-    if md.fmiVersion != "2.0":
-        raise ValueError(f"{fmu}: FMI version {md.fmiVersion}, need 2.0")
+    if md.fmiVersion not in ("2.0", "3.0"):
+        raise ValueError(f"{fmu}: FMI version {md.fmiVersion}, need 2.0 or 3.0")
     if interface not in interfaces(fmu):
         raise ValueError(f"{fmu}: no {interface} interface declared (it has {interfaces(fmu)})")
-    cls = Slave if interface == CO_SIMULATION else MEInstance
+    if md.fmiVersion == "3.0":
+        cls = Slave3 if interface == CO_SIMULATION else MEInstance3
+    else:
+        cls = Slave if interface == CO_SIMULATION else MEInstance
     return cls(fmu, name, callbacks=callbacks, logging_on=logging_on)
 
 
 __all__ = ["BUILD_HINT", "CO_SIMULATION", "MODEL_EXCHANGE", "INTERFACES", "FmuInstance", "MEInstance",
-           "Port", "Slave", "extracted", "interfaces", "model_description", "model_identifier",
+           "MEInstance3", "Port", "Slave", "Slave3", "extracted", "interfaces", "model_description", "model_identifier",
            "open_instance", "start_values", "variable_unit"]

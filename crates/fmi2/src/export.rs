@@ -1248,8 +1248,7 @@ macro_rules! fmi2_model_exchange_symbols {
 ///
 /// `seatvib_fmi2::export_fmu!(MyModel);` exports the 34 common and Co-Simulation functions and
 /// the 10 Model Exchange ones of FMI 2.0, and the FMI 3.0 functions of [`crate::fmi3`]
-/// (`fmi3_exports`: all of fmi3Functions.h but scheduled execution's
-/// `fmi3ActivateModelPartition`) (one binary serves both interfaces; a model without
+/// (`fmi3_exports`: all 75 functions of fmi3Functions.h) (one binary serves both interfaces; a model without
 /// [`crate::Capabilities::model_exchange`] refuses an ME `fmi2Instantiate`).
 /// Every FMU of this workspace declares both interfaces, so the exported symbols are exactly
 /// those of the declared interfaces (the ELF check of the shipped binaries requires it). A

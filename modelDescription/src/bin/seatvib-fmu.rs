@@ -1,10 +1,13 @@
 //! `seatvib-fmu`: renders and packages the workspace's FMI 2.0 Co-Simulation FMUs.
 //!
 //! ```text
-//! seatvib-fmu xml <ID>                                 print modelDescription.xml (committed form)
-//! seatvib-fmu update-xml                               rewrite modelDescription/<ID>.xml for every FMU
+//! seatvib-fmu xml <ID> [--fmi 3]                       print modelDescription.xml (committed form)
+//! seatvib-fmu update-xml                               rewrite modelDescription/<ID>.xml and
+//!                                                      modelDescription/fmi3/<ID>.xml for every FMU
 //! seatvib-fmu package <ID> --lib <lib.so> --out <dir> [--add-binary <platform>=<path>]...
 //!                                                      write <dir>/<ID>.fmu
+//! seatvib-fmu package <ID> --fmi 3 --lib <lib.so> --out <dir>
+//!                                                      write the FMI 3.0 archive <dir>/<ID>.fmu
 //! seatvib-fmu list [--crates]                          print the model identifiers
 //!                                                      (with --crates: `<ID> <cargo package>`)
 //! ```
@@ -19,11 +22,12 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use seatvib_model_description::{fmus, package, render_committed};
+use seatvib_model_description::{fmus, package, render_committed, render_committed3};
 
 const USAGE: &str = "usage:
-  seatvib-fmu xml <ID>
+  seatvib-fmu xml <ID> [--fmi 3]
   seatvib-fmu update-xml
+  seatvib-fmu package <ID> --fmi 3 --lib <path to lib<crate>.so> --out <dir>
   seatvib-fmu package <ID> --lib <path to lib<crate>.so> --out <dir> [--add-binary <platform>=<path>]...
       (platform: win64, win32 or darwin64; repeatable)
   seatvib-fmu list [--crates]";
@@ -56,22 +60,49 @@ fn run(args: &[String]) -> Result<(), String> {
             print!("{}", render_committed(&desc)?);
             Ok(())
         }
+        ["xml", id, "--fmi", "3"] => {
+            let (desc, _) = lookup(id)?;
+            print!("{}", render_committed3(&desc)?);
+            Ok(())
+        }
         ["update-xml"] => {
+            std::fs::create_dir_all(committed_dir().join("fmi3"))
+                .map_err(|e| format!("cannot create modelDescription/fmi3: {e}"))?;
             for id in fmus::IDS {
                 let (desc, _) = lookup(id)?;
-                let xml = render_committed(&desc)?;
-                let path = committed_dir().join(format!("{id}.xml"));
-                let unchanged = std::fs::read_to_string(&path).is_ok_and(|old| old == xml);
-                if !unchanged {
-                    std::fs::write(&path, xml)
-                        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+                for (xml, path) in [
+                    (
+                        render_committed(&desc)?,
+                        committed_dir().join(format!("{id}.xml")),
+                    ),
+                    (
+                        render_committed3(&desc)?,
+                        committed_dir().join("fmi3").join(format!("{id}.xml")),
+                    ),
+                ] {
+                    let unchanged = std::fs::read_to_string(&path).is_ok_and(|old| old == xml);
+                    if !unchanged {
+                        std::fs::write(&path, xml)
+                            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+                    }
+                    println!(
+                        "{} {}",
+                        if unchanged { "unchanged" } else { "wrote" },
+                        path.display()
+                    );
                 }
-                println!(
-                    "{} {}",
-                    if unchanged { "unchanged" } else { "wrote" },
-                    path.display()
-                );
             }
+            Ok(())
+        }
+        ["package", id, "--fmi", "3", rest @ ..] => {
+            let (desc, extra) = lookup(id)?;
+            let (lib, out, added) = package_options(rest)?;
+            if !added.is_empty() {
+                return Err("--add-binary is for the FMI 2.0 archive only".into());
+            }
+            let time = package::packaging_time()?;
+            let path = package::write_fmu3(&desc, &extra, &lib, &out, time)?;
+            println!("{}", path.display());
             Ok(())
         }
         ["package", id, rest @ ..] => {

@@ -7,9 +7,10 @@
 //!   libpthread, libdl, librt, libgcc_s, the dynamic loader), no libstdc++ or anything else;
 //! - **rpath**: no `DT_RPATH` / `DT_RUNPATH`;
 //! - **exports**: the defined public dynamic symbols are exactly the FMI functions of the
-//!   interfaces the archive's `modelDescription.xml` declares ([`expected_exports`]: for FMI 2.0
-//!   the 25 common functions plus the 9 Co-Simulation and/or the 10 Model Exchange ones), no more
-//!   and no fewer.
+//!   interfaces the archive's `modelDescription.xml` declares ([`expected_exports`]: the FMI 2.0
+//!   25 common functions plus the 9 Co-Simulation and/or the 10 Model Exchange ones, and the 75
+//!   of FMI 3.0, since one library serves the FMI 2.0 and the FMI 3.0 archive), no more and no
+//!   fewer.
 //!
 //! [`check_fmu`] reads one archive and returns a [`FmuReport`]; a violation names the FMU, the
 //! library, the rule and the offending symbol or library. The `fmu-elf-check` binary prints the
@@ -88,6 +89,86 @@ pub const FMI2_ME: &[&str] = &[
     "fmi2GetNominalsOfContinuousStates",
 ];
 
+/// The 75 functions of FMI 3.0's fmi3Functions.h (3.0.x). A seatvib library exports every one
+/// (importers such as fmpy load them all; the unsupported ones refuse with a reason).
+pub const FMI3_ALL: &[&str] = &[
+    "fmi3ActivateModelPartition",
+    "fmi3CompletedIntegratorStep",
+    "fmi3DeserializeFMUState",
+    "fmi3DoStep",
+    "fmi3EnterConfigurationMode",
+    "fmi3EnterContinuousTimeMode",
+    "fmi3EnterEventMode",
+    "fmi3EnterInitializationMode",
+    "fmi3EnterStepMode",
+    "fmi3EvaluateDiscreteStates",
+    "fmi3ExitConfigurationMode",
+    "fmi3ExitInitializationMode",
+    "fmi3FreeFMUState",
+    "fmi3FreeInstance",
+    "fmi3GetAdjointDerivative",
+    "fmi3GetBinary",
+    "fmi3GetBoolean",
+    "fmi3GetClock",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetContinuousStates",
+    "fmi3GetDirectionalDerivative",
+    "fmi3GetEventIndicators",
+    "fmi3GetFMUState",
+    "fmi3GetFloat32",
+    "fmi3GetFloat64",
+    "fmi3GetInt16",
+    "fmi3GetInt32",
+    "fmi3GetInt64",
+    "fmi3GetInt8",
+    "fmi3GetIntervalDecimal",
+    "fmi3GetIntervalFraction",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
+    "fmi3GetNumberOfVariableDependencies",
+    "fmi3GetOutputDerivatives",
+    "fmi3GetShiftDecimal",
+    "fmi3GetShiftFraction",
+    "fmi3GetString",
+    "fmi3GetUInt16",
+    "fmi3GetUInt32",
+    "fmi3GetUInt64",
+    "fmi3GetUInt8",
+    "fmi3GetVariableDependencies",
+    "fmi3GetVersion",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateScheduledExecution",
+    "fmi3Reset",
+    "fmi3SerializeFMUState",
+    "fmi3SerializedFMUStateSize",
+    "fmi3SetBinary",
+    "fmi3SetBoolean",
+    "fmi3SetClock",
+    "fmi3SetContinuousStates",
+    "fmi3SetDebugLogging",
+    "fmi3SetFMUState",
+    "fmi3SetFloat32",
+    "fmi3SetFloat64",
+    "fmi3SetInt16",
+    "fmi3SetInt32",
+    "fmi3SetInt64",
+    "fmi3SetInt8",
+    "fmi3SetIntervalDecimal",
+    "fmi3SetIntervalFraction",
+    "fmi3SetShiftDecimal",
+    "fmi3SetShiftFraction",
+    "fmi3SetString",
+    "fmi3SetTime",
+    "fmi3SetUInt16",
+    "fmi3SetUInt32",
+    "fmi3SetUInt64",
+    "fmi3SetUInt8",
+    "fmi3Terminate",
+    "fmi3UpdateDiscreteStates",
+];
+
 /// What a modelDescription.xml declares, as far as the exported functions depend on it.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Interfaces {
@@ -126,14 +207,15 @@ impl Interfaces {
 
 /// The functions an FMU declaring `interfaces` must export, and nothing else.
 ///
-/// FMI 2.0: [`FMI2_COMMON`], plus [`FMI2_CS`] for Co-Simulation and [`FMI2_ME`] for Model
-/// Exchange. Another `fmiVersion` is refused (its function lists are to be added here when the
-/// workspace ships one).
+/// One seatvib library serves the FMI 2.0 and the FMI 3.0 archive of an FMU (one build, one
+/// check), so for either `fmiVersion` the set is: the FMI 2.0 functions of the declared
+/// interfaces ([`FMI2_COMMON`], plus [`FMI2_CS`] for Co-Simulation and [`FMI2_ME`] for Model
+/// Exchange) and all of FMI 3.0 ([`FMI3_ALL`]). Another `fmiVersion` is refused.
 pub fn expected_exports(interfaces: &Interfaces) -> Result<BTreeSet<String>, String> {
-    if interfaces.fmi_version != "2.0" {
+    if interfaces.fmi_version != "2.0" && interfaces.fmi_version != "3.0" {
         return Err(format!(
             "fmiVersion {:?}: the exported-function lists of this FMI version are not in \
-             tests/elf-check yet (only 2.0); add them to expected_exports",
+             tests/elf-check (only 2.0 and 3.0); add them to expected_exports",
             interfaces.fmi_version
         ));
     }
@@ -147,6 +229,7 @@ pub fn expected_exports(interfaces: &Interfaces) -> Result<BTreeSet<String>, Str
     if interfaces.model_exchange {
         set.extend(FMI2_ME.iter().map(|s| s.to_string()));
     }
+    set.extend(FMI3_ALL.iter().map(|s| s.to_string()));
     Ok(set)
 }
 
@@ -479,24 +562,35 @@ mod tests {
 
     #[test]
     fn expected_sets_follow_the_declared_interfaces() {
-        assert_eq!(expected_exports(&cs()).unwrap().len(), 34);
+        let n3 = FMI3_ALL.len();
+        assert_eq!(n3, 75);
+        assert_eq!(expected_exports(&cs()).unwrap().len(), 34 + n3);
         let both = Interfaces {
             model_exchange: true,
             ..cs()
         };
-        assert_eq!(expected_exports(&both).unwrap().len(), 44);
+        assert_eq!(expected_exports(&both).unwrap().len(), 44 + n3);
         let me = Interfaces {
             co_simulation: false,
             ..both.clone()
         };
         let me_set = expected_exports(&me).unwrap();
-        assert_eq!(me_set.len(), 35);
+        assert_eq!(me_set.len(), 35 + n3);
         assert!(me_set.contains("fmi2GetDerivatives") && !me_set.contains("fmi2DoStep"));
+        // The FMI 3.0 archive of the same library: the same set.
         let three = Interfaces {
             fmi_version: "3.0".into(),
-            ..cs()
+            ..both.clone()
         };
-        assert!(expected_exports(&three).unwrap_err().contains("3.0"));
+        assert_eq!(
+            expected_exports(&three).unwrap(),
+            expected_exports(&both).unwrap()
+        );
+        let four = Interfaces {
+            fmi_version: "4.0".into(),
+            ..both
+        };
+        assert!(expected_exports(&four).unwrap_err().contains("4.0"));
     }
 
     #[test]

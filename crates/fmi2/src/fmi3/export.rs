@@ -227,7 +227,8 @@ fn check_n_values(
     }
 }
 
-/// `fmi3GetFloat64`.
+/// `fmi3GetFloat64`: table variables through the shared getter; `time` and
+/// `event_indicators` ([`super::Fmi3Extras`]) here.
 ///
 /// # Safety
 /// FMI 3.0 argument contract.
@@ -241,16 +242,52 @@ pub unsafe fn get_float64<M: Model>(
     let f = "fmi3GetFloat64";
     unsafe {
         with_instance::<M>(c, f, Function::Get, |inst| {
-            if let Err(status) = check_n_values(inst, f, nvr, n_values) {
-                return status;
-            }
             let Some(vrs) = slice(vr, nvr) else {
                 return null_argument(inst, f, "valueReferences");
             };
-            let Some(out) = slice_mut(values, nvr) else {
+            let n_table = inst.table.vars.len();
+            if vrs.iter().all(|&v| (v as usize) < n_table) {
+                // Only scalars of the table: the common case, no extra pass.
+                if let Err(status) = check_n_values(inst, f, nvr, n_values) {
+                    return status;
+                }
+                let Some(out) = slice_mut(values, nvr) else {
+                    return null_argument(inst, f, "values");
+                };
+                return inst.get(f, Kind::Real, vrs, out);
+            }
+            let extras = super::Fmi3Extras::new(n_table, inst.table.n_event_indicators);
+            let size = |v: u32| match extras.event_indicators {
+                Some((ei, n)) if v == ei => n,
+                _ => 1,
+            };
+            let needed: usize = vrs.iter().map(|&v| size(v)).sum();
+            if n_values != needed {
+                return inst.log.error(&format!(
+                    "{f}: nValues is {n_values}, the {nvr} value references hold {needed} values"
+                ));
+            }
+            let Some(out) = slice_mut(values, n_values) else {
                 return null_argument(inst, f, "values");
             };
-            inst.get(f, Kind::Real, vrs, out)
+            let mut at = 0;
+            for &v in vrs {
+                let n = size(v);
+                let slot = &mut out[at..at + n];
+                let status = if v == extras.time {
+                    slot[0] = inst.time();
+                    Status::Ok
+                } else if extras.event_indicators.is_some_and(|(ei, _)| ei == v) {
+                    inst.get_event_indicators(slot)
+                } else {
+                    inst.get(f, Kind::Real, &[v], slot)
+                };
+                if status != Status::Ok {
+                    return status;
+                }
+                at += n;
+            }
+            Status::Ok
         })
     }
 }
@@ -278,6 +315,21 @@ pub unsafe fn set_float64<M: Model>(
             let Some(values) = slice(values, nvr) else {
                 return null_argument(inst, f, "values");
             };
+            let n_table = inst.table.vars.len();
+            if let Some(&v) = vrs.iter().find(|&&v| v as usize >= n_table) {
+                let extras = super::Fmi3Extras::new(n_table, inst.table.n_event_indicators);
+                if v == extras.time || extras.event_indicators.is_some_and(|(ei, _)| ei == v) {
+                    let name = if v == extras.time {
+                        super::TIME_NAME
+                    } else {
+                        super::EVENT_INDICATORS_NAME
+                    };
+                    return inst.log.error(&format!(
+                        "{f}: cannot set '{name}' (value reference {v}): it is calculated by the \
+                         FMU; nothing was set"
+                    ));
+                }
+            }
             inst.set(f, Kind::Real, vrs, values)
         })
     }
@@ -683,8 +735,8 @@ macro_rules! fmi3_symbols {
     };
 }
 
-/// Every function of fmi3Functions.h but `fmi3ActivateModelPartition` (scheduled execution is
-/// not declared): common, Model Exchange and Co-Simulation. Expanded inside
+/// Every function of fmi3Functions.h: common, Model Exchange, Co-Simulation, and scheduled
+/// execution's `fmi3ActivateModelPartition` (refused: importers load every symbol). Expanded inside
 /// [`crate::export_fmu!`]'s `fmi3_exports` module, where `M`, `x3`, `x2`, `CAPS` and
 /// `SHARED_TABLE` are defined.
 #[doc(hidden)]
@@ -766,6 +818,9 @@ macro_rules! fmi3_all_symbols {
             // Co-Simulation.
             fmi3EnterStepMode(c: fmi3Instance) -> fmi3Status = x3::unsupported::<M>(c, "fmi3EnterStepMode", "this FMU has no event mode in Co-Simulation: it is in Step Mode after fmi3ExitInitializationMode");
             fmi3GetOutputDerivatives(c: fmi3Instance, _vr: *const fmi3ValueReference, _n: usize, _orders: *const fmi3Int32, _v: *mut fmi3Float64, _nv: usize) -> fmi3Status = x3::unsupported::<M>(c, "fmi3GetOutputDerivatives", if CAPS.max_output_derivative_order == 0 { "maxOutputDerivativeOrder is 0" } else { "internal error" });
+            // Scheduled execution (never instantiated: fmi3InstantiateScheduledExecution
+            // refuses; importers such as fmpy load every symbol of the header).
+            fmi3ActivateModelPartition(c: fmi3Instance, _clock: fmi3ValueReference, _t: fmi3Float64) -> fmi3Status = x3::unsupported::<M>(c, "fmi3ActivateModelPartition", "this FMU has no scheduled execution");
             fmi3DoStep(c: fmi3Instance, t: fmi3Float64, h: fmi3Float64, no_prior: fmi3Boolean, event: *mut fmi3Boolean, term: *mut fmi3Boolean, early: *mut fmi3Boolean, last: *mut fmi3Float64) -> fmi3Status = x3::do_step::<M>(c, t, h, no_prior, event, term, early, last);
         }
     };

@@ -11,11 +11,48 @@
 //! `fmi3GetOutputDerivatives`, per-element dependencies, and the variable types the models do
 //! not use (Float32, the 8/16-bit and unsigned integers, String, Binary).
 //!
-//! Value references: FMI 3.0 value references are the FMI 2.0 ones (the index into the value
-//! array); every variable is a scalar.
+//! Value references: an FMI 3.0 value reference of a table variable is its FMI 2.0 one (the
+//! index into the value array; the FMI 2.0 value references and GUID do not change). FMI 3.0
+//! adds variables beyond the table, with value references after it ([`Fmi3Extras`]): the
+//! independent variable `time` (FMI 3.0 requires exactly one) and, for a model with event
+//! indicators, the array `event_indicators` (FMI 3.0 declares event indicators as variables).
+//! The getters map a value reference to its values: one for a table variable, the array's
+//! length for `event_indicators`.
 
 pub mod export;
 pub mod ffi;
+
+/// The FMI 3.0 variables that are not in the model's table, by value reference.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Fmi3Extras {
+    /// Value reference of `time` (causality independent).
+    pub time: u32,
+    /// Value reference and length of the Float64 array `event_indicators`, if the model has
+    /// event indicators.
+    pub event_indicators: Option<(u32, usize)>,
+}
+
+/// Name of the independent variable.
+pub const TIME_NAME: &str = "time";
+/// Name of the event indicator array.
+pub const EVENT_INDICATORS_NAME: &str = "event_indicators";
+
+impl Fmi3Extras {
+    /// The extras of a model with `n_variables` table variables and `n_event_indicators`
+    /// event indicators: `time` right after the table, then `event_indicators`.
+    pub fn new(n_variables: usize, n_event_indicators: usize) -> Self {
+        let time = n_variables as u32;
+        Fmi3Extras {
+            time,
+            event_indicators: (n_event_indicators > 0).then_some((time + 1, n_event_indicators)),
+        }
+    }
+
+    /// The extras of a description (what its FMI 3.0 modelDescription.xml declares).
+    pub fn of(desc: &crate::Description) -> Self {
+        Self::new(desc.variables.len(), desc.capabilities.event_indicators)
+    }
+}
 
 /// FMI 2.0 names in the shared layer's messages and their FMI 3.0 names, most specific first
 /// (what is left is renamed `fmi2` -> `fmi3`, `FMUstate` -> `FMUState`).
