@@ -406,6 +406,12 @@ class MEInstance3(_Fmi3, MEInstance):
 
     _fmpy_class = FMU3Model
 
+    def initialize(self, params: dict | None = None, t0: float = 0.0) -> "MEInstance3":
+        _Fmi3.initialize(self, params, t0)
+        self.new_discrete_states()
+        self.fmu.enterContinuousTimeMode()
+        return self
+
     def derivatives(self) -> np.ndarray:
         self.fmu.getContinuousStateDerivatives(self._x, self.nx)
         return np.array(self._x[: self.nx])

@@ -10,17 +10,6 @@ import pytest
 from conftest import require_fmu
 from seatvib import fmu, system
 
-FMI3_MD = """<?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="m" instantiationToken="{0}">
-  <ModelExchange modelIdentifier="m"/>
-  <CoSimulation modelIdentifier="m"/>
-  <ModelVariables>
-    <Float64 name="time" valueReference="0" causality="independent" variability="continuous"/>
-  </ModelVariables>
-  <ModelStructure/>
-</fmiModelDescription>
-"""
-
 
 @pytest.mark.parametrize("model_id", ["SeatedBody5DOF", "PolePlacementController", "QuarterCarSeat",
                                       "HalfCarSeat"])
@@ -47,11 +36,7 @@ def test_open_instance_dispatches_on_the_interface(model_id):
 def test_open_instance_refuses_what_it_cannot_open(tmp_path):
     with pytest.raises(ValueError, match="interface must be one of"):
         fmu.open_instance(require_fmu("SeatedBody5DOF"), "x", "Scheduled")
-    fmi3 = tmp_path / "fmi3"
-    fmi3.mkdir()
-    (fmi3 / "modelDescription.xml").write_text(FMI3_MD, encoding="utf-8")
-    with pytest.raises(NotImplementedError, match="FMI 3.0"):
-        fmu.open_instance(fmi3, "x", fmu.MODEL_EXCHANGE)
+    # FMI 3.0 archives open as Slave3 / MEInstance3: tests/python/test_fmi3.py
     # a CS-only FMU: the plant's archive with the <ModelExchange> element removed
     cs_only = tmp_path / "cs_only"
     shutil.copytree(fmu.extracted(require_fmu("SeatedBody5DOF")), cs_only)
