@@ -72,6 +72,27 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
+    <Float64Type name="s" unit="s"/>
+    <Float64Type name="kg" unit="kg"/>
+    <Float64Type name="kg.m2" unit="kg.m2"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="N/m" unit="N/m"/>
+    <Float64Type name="N.m/rad" unit="N.m/rad"/>
+    <Float64Type name="N.s/m" unit="N.s/m"/>
+    <Float64Type name="N.m.s/rad" unit="N.m.s/rad"/>
+    <Float64Type name="m/s2" unit="m/s2"/>
+    <Float64Type name="1/s" unit="1/s"/>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="m [mm]" unit="m" displayUnit="mm"/>
+    <Float64Type name="rad [deg]" unit="rad" displayUnit="deg"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="rad/s" unit="rad/s"/>
+    <Float64Type name="rad" unit="rad"/>
+    <Float64Type name="N/rad" unit="N/rad"/>
+    <Float64Type name="N.s/rad" unit="N.s/rad"/>
+    <Float64Type name="N.m/m" unit="N.m/m"/>
+    <Float64Type name="N.m.s/m" unit="N.m.s/m"/>
     <EnumerationType name="PoleMode">
       <Item name="rule" value="1" description="wn_i = pole_scale |lambda_i|, damping pole_damping (CONTROLLER.md section 3)"/>
       <Item name="explicit" value="2" description="the ten poles pole_re[i] + j pole_im[i]"/>
@@ -89,130 +110,130 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="m1" valueReference="0" description="Design model: Mass of body 1 (femur, pelvis, vertebra)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="45.05764875"/>
-    <Float64 name="m2" valueReference="1" description="Design model: Mass of body 2 (head and neck)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="5.205"/>
-    <Float64 name="m3" valueReference="2" description="Design model: Mass of element 3 (viscera)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="7.5"/>
-    <Float64 name="J1" valueReference="3" description="Design model: Pitch inertia of body 1 about its centre of mass G1" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="2.2706212052457393"/>
-    <Float64 name="J2" valueReference="4" description="Design model: Pitch inertia of body 2 about its centre of mass G2" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.02819428077999645"/>
-    <Float64 name="d1x" valueReference="5" description="Design model: Forward offset of G1 from seat contact point P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.08131525880767079"/>
-    <Float64 name="d1z" valueReference="6" description="Design model: Upward offset of G1 from seat contact point P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.2961589454403122"/>
-    <Float64 name="nx" valueReference="7" description="Design model: Forward offset of neck pivot N from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.02"/>
-    <Float64 name="nz" valueReference="8" description="Design model: Upward offset of neck pivot N from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.6932999999999999"/>
-    <Float64 name="hx" valueReference="9" description="Design model: Forward offset of head centre G2 from neck pivot N (head axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.02"/>
-    <Float64 name="hz" valueReference="10" description="Design model: Upward offset of head centre G2 from neck pivot N (head axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.12140142000000001"/>
-    <Float64 name="vx" valueReference="11" description="Design model: Forward offset of viscera equilibrium point V from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.06"/>
-    <Float64 name="vz" valueReference="12" description="Design model: Upward offset of viscera equilibrium point V from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.25"/>
+    <Float64 name="m1" valueReference="0" description="Design model: Mass of body 1 (femur, pelvis, vertebra)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="45.05764875"/>
+    <Float64 name="m2" valueReference="1" description="Design model: Mass of body 2 (head and neck)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="5.205"/>
+    <Float64 name="m3" valueReference="2" description="Design model: Mass of element 3 (viscera)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="7.5"/>
+    <Float64 name="J1" valueReference="3" description="Design model: Pitch inertia of body 1 about its centre of mass G1" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" start="2.2706212052457393"/>
+    <Float64 name="J2" valueReference="4" description="Design model: Pitch inertia of body 2 about its centre of mass G2" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" start="0.02819428077999645"/>
+    <Float64 name="d1x" valueReference="5" description="Design model: Forward offset of G1 from seat contact point P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.08131525880767079"/>
+    <Float64 name="d1z" valueReference="6" description="Design model: Upward offset of G1 from seat contact point P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.2961589454403122"/>
+    <Float64 name="nx" valueReference="7" description="Design model: Forward offset of neck pivot N from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.02"/>
+    <Float64 name="nz" valueReference="8" description="Design model: Upward offset of neck pivot N from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.6932999999999999"/>
+    <Float64 name="hx" valueReference="9" description="Design model: Forward offset of head centre G2 from neck pivot N (head axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.02"/>
+    <Float64 name="hz" valueReference="10" description="Design model: Upward offset of head centre G2 from neck pivot N (head axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.12140142000000001"/>
+    <Float64 name="vx" valueReference="11" description="Design model: Forward offset of viscera equilibrium point V from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.06"/>
+    <Float64 name="vz" valueReference="12" description="Design model: Upward offset of viscera equilibrium point V from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.25"/>
     <Float64 name="ex" valueReference="13" description="Design model: Forward component of the unit viscera sliding axis (body-1 axes)" causality="parameter" variability="fixed" initial="exact" start="0.0"/>
     <Float64 name="ez" valueReference="14" description="Design model: Upward component of the unit viscera sliding axis (body-1 axes)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
-    <Float64 name="kx" valueReference="15" description="Design model: Fore-aft seat spring stiffness between seat point O and P1" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="5500.0"/>
-    <Float64 name="kz" valueReference="16" description="Design model: Vertical seat spring stiffness between seat point O and P1" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="90400.0"/>
-    <Float64 name="ktheta" valueReference="17" description="Design model: Rotational seat spring stiffness between seat and body 1" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" start="737.0"/>
-    <Float64 name="kh" valueReference="18" description="Design model: Rotational neck spring stiffness between body 1 and head" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" start="33.0"/>
-    <Float64 name="kv" valueReference="19" description="Design model: Viscera spring stiffness along the viscera axis" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="17200.0"/>
-    <Float64 name="cx" valueReference="20" description="Design model: Fore-aft seat damping (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="340.0"/>
-    <Float64 name="cz" valueReference="21" description="Design model: Vertical seat damping (from the sourced damping ratio 0.475)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="2170.0"/>
-    <Float64 name="ctheta" valueReference="22" description="Design model: Rotational seat damping (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" start="43.5"/>
-    <Float64 name="ch" valueReference="23" description="Design model: Rotational neck damping (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" start="1.02"/>
-    <Float64 name="cv" valueReference="24" description="Design model: Viscera damping along the viscera axis (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="251.0"/>
-    <Float64 name="g" valueReference="25" description="Design model: Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" start="9.81"/>
+    <Float64 name="kx" valueReference="15" description="Design model: Fore-aft seat spring stiffness between seat point O and P1" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="5500.0"/>
+    <Float64 name="kz" valueReference="16" description="Design model: Vertical seat spring stiffness between seat point O and P1" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="90400.0"/>
+    <Float64 name="ktheta" valueReference="17" description="Design model: Rotational seat spring stiffness between seat and body 1" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad" start="737.0"/>
+    <Float64 name="kh" valueReference="18" description="Design model: Rotational neck spring stiffness between body 1 and head" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad" start="33.0"/>
+    <Float64 name="kv" valueReference="19" description="Design model: Viscera spring stiffness along the viscera axis" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="17200.0"/>
+    <Float64 name="cx" valueReference="20" description="Design model: Fore-aft seat damping (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="340.0"/>
+    <Float64 name="cz" valueReference="21" description="Design model: Vertical seat damping (from the sourced damping ratio 0.475)" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="2170.0"/>
+    <Float64 name="ctheta" valueReference="22" description="Design model: Rotational seat damping (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" declaredType="N.m.s/rad" start="43.5"/>
+    <Float64 name="ch" valueReference="23" description="Design model: Rotational neck damping (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" declaredType="N.m.s/rad" start="1.02"/>
+    <Float64 name="cv" valueReference="24" description="Design model: Viscera damping along the viscera axis (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="251.0"/>
+    <Float64 name="g" valueReference="25" description="Design model: Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" start="9.81"/>
     <Float64 name="pole_scale" valueReference="26" description="Pole rule: closed-loop natural frequency / open-loop |lambda_i|" causality="parameter" variability="fixed" initial="exact" min="0.0" start="1.2"/>
     <Float64 name="pole_damping" valueReference="27" description="Pole rule: closed-loop damping ratio" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.75"/>
     <Enumeration name="pole_mode" valueReference="28" description="How the closed-loop poles are chosen" causality="parameter" variability="fixed" initial="exact" declaredType="PoleMode" start="1"/>
     <Enumeration name="placement" valueReference="29" description="Eigenvector choice of the placement" causality="parameter" variability="fixed" initial="exact" declaredType="Placement" start="1"/>
-    <Float64 name="pole_re[1]" valueReference="30" description="Explicit pole 1 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-5.35559322752925"/>
-    <Float64 name="pole_re[2]" valueReference="31" description="Explicit pole 2 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-5.35559322752925"/>
-    <Float64 name="pole_re[3]" valueReference="32" description="Explicit pole 3 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-14.373379795967118"/>
-    <Float64 name="pole_re[4]" valueReference="33" description="Explicit pole 4 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-14.373379795967118"/>
-    <Float64 name="pole_re[5]" valueReference="34" description="Explicit pole 5 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-21.507271727708392"/>
-    <Float64 name="pole_re[6]" valueReference="35" description="Explicit pole 6 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-21.507271727708392"/>
-    <Float64 name="pole_re[7]" valueReference="36" description="Explicit pole 7 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-35.0339298421694"/>
-    <Float64 name="pole_re[8]" valueReference="37" description="Explicit pole 8 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-35.0339298421694"/>
-    <Float64 name="pole_re[9]" valueReference="38" description="Explicit pole 9 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-48.206458123189364"/>
-    <Float64 name="pole_re[10]" valueReference="39" description="Explicit pole 10 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-48.206458123189364"/>
-    <Float64 name="pole_im[1]" valueReference="40" description="Explicit pole 1: imaginary part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="4.7231892677547185"/>
-    <Float64 name="pole_im[2]" valueReference="41" description="Explicit pole 2: imaginary part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-4.7231892677547185"/>
-    <Float64 name="pole_im[3]" valueReference="42" description="Explicit pole 3: imaginary part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="12.676129479869767"/>
-    <Float64 name="pole_im[4]" valueReference="43" description="Explicit pole 4: imaginary part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-12.676129479869767"/>
-    <Float64 name="pole_im[5]" valueReference="44" description="Explicit pole 5: imaginary part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="18.967630790335626"/>
-    <Float64 name="pole_im[6]" valueReference="45" description="Explicit pole 6: imaginary part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-18.967630790335626"/>
-    <Float64 name="pole_im[7]" valueReference="46" description="Explicit pole 7: imaginary part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="30.897021937221524"/>
-    <Float64 name="pole_im[8]" valueReference="47" description="Explicit pole 8: imaginary part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-30.897021937221524"/>
-    <Float64 name="pole_im[9]" valueReference="48" description="Explicit pole 9: imaginary part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="42.514099927069516"/>
-    <Float64 name="pole_im[10]" valueReference="49" description="Explicit pole 10: imaginary part" causality="parameter" variability="fixed" initial="exact" unit="1/s" start="-42.514099927069516"/>
-    <Float64 name="Fx_max" valueReference="50" description="Actuator limit: |Fx| is clipped to this value (tunable)" causality="parameter" variability="tunable" initial="exact" unit="N" min="0.0" start="1000000.0"/>
-    <Float64 name="Fz_max" valueReference="51" description="Actuator limit: |Fz| is clipped to this value (tunable)" causality="parameter" variability="tunable" initial="exact" unit="N" min="0.0" start="1000000.0"/>
-    <Float64 name="My_max" valueReference="52" description="Actuator limit: |My| is clipped to this value (tunable)" causality="parameter" variability="tunable" initial="exact" unit="N.m" min="0.0" start="1000000.0"/>
+    <Float64 name="pole_re[1]" valueReference="30" description="Explicit pole 1 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-5.35559322752925"/>
+    <Float64 name="pole_re[2]" valueReference="31" description="Explicit pole 2 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-5.35559322752925"/>
+    <Float64 name="pole_re[3]" valueReference="32" description="Explicit pole 3 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-14.373379795967118"/>
+    <Float64 name="pole_re[4]" valueReference="33" description="Explicit pole 4 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-14.373379795967118"/>
+    <Float64 name="pole_re[5]" valueReference="34" description="Explicit pole 5 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-21.507271727708392"/>
+    <Float64 name="pole_re[6]" valueReference="35" description="Explicit pole 6 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-21.507271727708392"/>
+    <Float64 name="pole_re[7]" valueReference="36" description="Explicit pole 7 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-35.0339298421694"/>
+    <Float64 name="pole_re[8]" valueReference="37" description="Explicit pole 8 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-35.0339298421694"/>
+    <Float64 name="pole_re[9]" valueReference="38" description="Explicit pole 9 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-48.206458123189364"/>
+    <Float64 name="pole_re[10]" valueReference="39" description="Explicit pole 10 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-48.206458123189364"/>
+    <Float64 name="pole_im[1]" valueReference="40" description="Explicit pole 1: imaginary part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="4.7231892677547185"/>
+    <Float64 name="pole_im[2]" valueReference="41" description="Explicit pole 2: imaginary part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-4.7231892677547185"/>
+    <Float64 name="pole_im[3]" valueReference="42" description="Explicit pole 3: imaginary part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="12.676129479869767"/>
+    <Float64 name="pole_im[4]" valueReference="43" description="Explicit pole 4: imaginary part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-12.676129479869767"/>
+    <Float64 name="pole_im[5]" valueReference="44" description="Explicit pole 5: imaginary part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="18.967630790335626"/>
+    <Float64 name="pole_im[6]" valueReference="45" description="Explicit pole 6: imaginary part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-18.967630790335626"/>
+    <Float64 name="pole_im[7]" valueReference="46" description="Explicit pole 7: imaginary part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="30.897021937221524"/>
+    <Float64 name="pole_im[8]" valueReference="47" description="Explicit pole 8: imaginary part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-30.897021937221524"/>
+    <Float64 name="pole_im[9]" valueReference="48" description="Explicit pole 9: imaginary part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="42.514099927069516"/>
+    <Float64 name="pole_im[10]" valueReference="49" description="Explicit pole 10: imaginary part" causality="parameter" variability="fixed" initial="exact" declaredType="1/s" start="-42.514099927069516"/>
+    <Float64 name="Fx_max" valueReference="50" description="Actuator limit: |Fx| is clipped to this value (tunable)" causality="parameter" variability="tunable" initial="exact" declaredType="N" min="0.0" start="1000000.0"/>
+    <Float64 name="Fz_max" valueReference="51" description="Actuator limit: |Fz| is clipped to this value (tunable)" causality="parameter" variability="tunable" initial="exact" declaredType="N" min="0.0" start="1000000.0"/>
+    <Float64 name="My_max" valueReference="52" description="Actuator limit: |My| is clipped to this value (tunable)" causality="parameter" variability="tunable" initial="exact" declaredType="N.m" min="0.0" start="1000000.0"/>
     <Boolean name="enabled" valueReference="53" description="Controller on (true) or off (false: zero output); tunable between steps" causality="parameter" variability="tunable" initial="exact" start="true"/>
-    <Float64 name="x1" valueReference="54" description="Plant state x1 (wire from the plant&apos;s output x1)" causality="input" variability="continuous" unit="m" displayUnit="mm" min="-1000.0" max="1000.0" start="0.0"/>
-    <Float64 name="z1" valueReference="55" description="Plant state z1 (wire from the plant&apos;s output z1)" causality="input" variability="continuous" unit="m" displayUnit="mm" min="-1000.0" max="1000.0" start="0.0"/>
-    <Float64 name="theta1" valueReference="56" description="Plant state theta1 (wire from the plant&apos;s output theta1)" causality="input" variability="continuous" unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
-    <Float64 name="theta2" valueReference="57" description="Plant state theta2 (wire from the plant&apos;s output theta2)" causality="input" variability="continuous" unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
-    <Float64 name="s3" valueReference="58" description="Plant state s3 (wire from the plant&apos;s output s3)" causality="input" variability="continuous" unit="m" displayUnit="mm" min="-1000.0" max="1000.0" start="0.0"/>
-    <Float64 name="x1_dot" valueReference="59" description="Plant state x1_dot (wire from the plant&apos;s output x1_dot)" causality="input" variability="continuous" unit="m/s" min="-10000.0" max="10000.0" start="0.0"/>
-    <Float64 name="z1_dot" valueReference="60" description="Plant state z1_dot (wire from the plant&apos;s output z1_dot)" causality="input" variability="continuous" unit="m/s" min="-10000.0" max="10000.0" start="0.0"/>
-    <Float64 name="theta1_dot" valueReference="61" description="Plant state theta1_dot (wire from the plant&apos;s output theta1_dot)" causality="input" variability="continuous" unit="rad/s" min="-10000.0" max="10000.0" start="0.0"/>
-    <Float64 name="theta2_dot" valueReference="62" description="Plant state theta2_dot (wire from the plant&apos;s output theta2_dot)" causality="input" variability="continuous" unit="rad/s" min="-10000.0" max="10000.0" start="0.0"/>
-    <Float64 name="s3_dot" valueReference="63" description="Plant state s3_dot (wire from the plant&apos;s output s3_dot)" causality="input" variability="continuous" unit="m/s" min="-10000.0" max="10000.0" start="0.0"/>
-    <Float64 name="seat_x" valueReference="64" description="Seat fore-and-aft displacement (the plant&apos;s input seat_x)" causality="input" variability="continuous" unit="m" min="-1000.0" max="1000.0" start="0.0"/>
-    <Float64 name="seat_z" valueReference="65" description="Seat vertical displacement (the plant&apos;s input seat_z)" causality="input" variability="continuous" unit="m" min="-1000.0" max="1000.0" start="0.0"/>
-    <Float64 name="seat_pitch" valueReference="66" description="Seat pitch (the plant&apos;s input seat_pitch)" causality="input" variability="continuous" unit="rad" min="-1000.0" max="1000.0" start="0.0"/>
-    <Float64 name="Fx" valueReference="67" description="Fore-and-aft actuator force on body 1 (wire to the plant&apos;s input Fx)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="Fz" valueReference="68" description="Vertical actuator force on body 1 (wire to the plant&apos;s input Fz)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="My" valueReference="69" description="Pitch actuator moment on body 1 (wire to the plant&apos;s input My)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="x1" valueReference="54" description="Plant state x1 (wire from the plant&apos;s output x1)" causality="input" variability="continuous" declaredType="m [mm]" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="z1" valueReference="55" description="Plant state z1 (wire from the plant&apos;s output z1)" causality="input" variability="continuous" declaredType="m [mm]" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="theta1" valueReference="56" description="Plant state theta1 (wire from the plant&apos;s output theta1)" causality="input" variability="continuous" declaredType="rad [deg]" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="theta2" valueReference="57" description="Plant state theta2 (wire from the plant&apos;s output theta2)" causality="input" variability="continuous" declaredType="rad [deg]" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="s3" valueReference="58" description="Plant state s3 (wire from the plant&apos;s output s3)" causality="input" variability="continuous" declaredType="m [mm]" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="x1_dot" valueReference="59" description="Plant state x1_dot (wire from the plant&apos;s output x1_dot)" causality="input" variability="continuous" declaredType="m/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <Float64 name="z1_dot" valueReference="60" description="Plant state z1_dot (wire from the plant&apos;s output z1_dot)" causality="input" variability="continuous" declaredType="m/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <Float64 name="theta1_dot" valueReference="61" description="Plant state theta1_dot (wire from the plant&apos;s output theta1_dot)" causality="input" variability="continuous" declaredType="rad/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <Float64 name="theta2_dot" valueReference="62" description="Plant state theta2_dot (wire from the plant&apos;s output theta2_dot)" causality="input" variability="continuous" declaredType="rad/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <Float64 name="s3_dot" valueReference="63" description="Plant state s3_dot (wire from the plant&apos;s output s3_dot)" causality="input" variability="continuous" declaredType="m/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <Float64 name="seat_x" valueReference="64" description="Seat fore-and-aft displacement (the plant&apos;s input seat_x)" causality="input" variability="continuous" declaredType="m" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="seat_z" valueReference="65" description="Seat vertical displacement (the plant&apos;s input seat_z)" causality="input" variability="continuous" declaredType="m" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="seat_pitch" valueReference="66" description="Seat pitch (the plant&apos;s input seat_pitch)" causality="input" variability="continuous" declaredType="rad" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="Fx" valueReference="67" description="Fore-and-aft actuator force on body 1 (wire to the plant&apos;s input Fx)" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="Fz" valueReference="68" description="Vertical actuator force on body 1 (wire to the plant&apos;s input Fz)" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="My" valueReference="69" description="Pitch actuator moment on body 1 (wire to the plant&apos;s input My)" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
     <Boolean name="Fx_saturated" valueReference="70" description="Fx is clipped at Fx_max" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="Fz_saturated" valueReference="71" description="Fz is clipped at Fz_max" causality="output" variability="discrete" initial="calculated"/>
     <Boolean name="My_saturated" valueReference="72" description="My is clipped at My_max" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="K[1,1]" valueReference="73" description="Designed gain: Fx per x1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/m"/>
-    <Float64 name="K[1,2]" valueReference="74" description="Designed gain: Fx per z1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/m"/>
-    <Float64 name="K[1,3]" valueReference="75" description="Designed gain: Fx per theta1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/rad"/>
-    <Float64 name="K[1,4]" valueReference="76" description="Designed gain: Fx per theta2 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/rad"/>
-    <Float64 name="K[1,5]" valueReference="77" description="Designed gain: Fx per s3 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/m"/>
-    <Float64 name="K[1,6]" valueReference="78" description="Designed gain: Fx per x1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.s/m"/>
-    <Float64 name="K[1,7]" valueReference="79" description="Designed gain: Fx per z1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.s/m"/>
-    <Float64 name="K[1,8]" valueReference="80" description="Designed gain: Fx per theta1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.s/rad"/>
-    <Float64 name="K[1,9]" valueReference="81" description="Designed gain: Fx per theta2_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.s/rad"/>
-    <Float64 name="K[1,10]" valueReference="82" description="Designed gain: Fx per s3_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.s/m"/>
-    <Float64 name="K[2,1]" valueReference="83" description="Designed gain: Fz per x1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/m"/>
-    <Float64 name="K[2,2]" valueReference="84" description="Designed gain: Fz per z1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/m"/>
-    <Float64 name="K[2,3]" valueReference="85" description="Designed gain: Fz per theta1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/rad"/>
-    <Float64 name="K[2,4]" valueReference="86" description="Designed gain: Fz per theta2 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/rad"/>
-    <Float64 name="K[2,5]" valueReference="87" description="Designed gain: Fz per s3 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N/m"/>
-    <Float64 name="K[2,6]" valueReference="88" description="Designed gain: Fz per x1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.s/m"/>
-    <Float64 name="K[2,7]" valueReference="89" description="Designed gain: Fz per z1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.s/m"/>
-    <Float64 name="K[2,8]" valueReference="90" description="Designed gain: Fz per theta1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.s/rad"/>
-    <Float64 name="K[2,9]" valueReference="91" description="Designed gain: Fz per theta2_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.s/rad"/>
-    <Float64 name="K[2,10]" valueReference="92" description="Designed gain: Fz per s3_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.s/m"/>
-    <Float64 name="K[3,1]" valueReference="93" description="Designed gain: My per x1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.m/m"/>
-    <Float64 name="K[3,2]" valueReference="94" description="Designed gain: My per z1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.m/m"/>
-    <Float64 name="K[3,3]" valueReference="95" description="Designed gain: My per theta1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.m/rad"/>
-    <Float64 name="K[3,4]" valueReference="96" description="Designed gain: My per theta2 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.m/rad"/>
-    <Float64 name="K[3,5]" valueReference="97" description="Designed gain: My per s3 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.m/m"/>
-    <Float64 name="K[3,6]" valueReference="98" description="Designed gain: My per x1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.m.s/m"/>
-    <Float64 name="K[3,7]" valueReference="99" description="Designed gain: My per z1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.m.s/m"/>
-    <Float64 name="K[3,8]" valueReference="100" description="Designed gain: My per theta1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.m.s/rad"/>
-    <Float64 name="K[3,9]" valueReference="101" description="Designed gain: My per theta2_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.m.s/rad"/>
-    <Float64 name="K[3,10]" valueReference="102" description="Designed gain: My per s3_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N.m.s/m"/>
-    <Float64 name="cl_pole_re[1]" valueReference="103" description="Achieved closed-loop pole 1: real part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_re[2]" valueReference="104" description="Achieved closed-loop pole 2: real part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_re[3]" valueReference="105" description="Achieved closed-loop pole 3: real part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_re[4]" valueReference="106" description="Achieved closed-loop pole 4: real part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_re[5]" valueReference="107" description="Achieved closed-loop pole 5: real part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_re[6]" valueReference="108" description="Achieved closed-loop pole 6: real part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_re[7]" valueReference="109" description="Achieved closed-loop pole 7: real part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_re[8]" valueReference="110" description="Achieved closed-loop pole 8: real part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_re[9]" valueReference="111" description="Achieved closed-loop pole 9: real part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_re[10]" valueReference="112" description="Achieved closed-loop pole 10: real part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_im[1]" valueReference="113" description="Achieved closed-loop pole 1: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_im[2]" valueReference="114" description="Achieved closed-loop pole 2: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_im[3]" valueReference="115" description="Achieved closed-loop pole 3: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_im[4]" valueReference="116" description="Achieved closed-loop pole 4: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_im[5]" valueReference="117" description="Achieved closed-loop pole 5: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_im[6]" valueReference="118" description="Achieved closed-loop pole 6: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_im[7]" valueReference="119" description="Achieved closed-loop pole 7: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_im[8]" valueReference="120" description="Achieved closed-loop pole 8: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_im[9]" valueReference="121" description="Achieved closed-loop pole 9: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="cl_pole_im[10]" valueReference="122" description="Achieved closed-loop pole 10: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s"/>
-    <Float64 name="time" valueReference="123" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="K[1,1]" valueReference="73" description="Designed gain: Fx per x1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N/m"/>
+    <Float64 name="K[1,2]" valueReference="74" description="Designed gain: Fx per z1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N/m"/>
+    <Float64 name="K[1,3]" valueReference="75" description="Designed gain: Fx per theta1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N/rad"/>
+    <Float64 name="K[1,4]" valueReference="76" description="Designed gain: Fx per theta2 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N/rad"/>
+    <Float64 name="K[1,5]" valueReference="77" description="Designed gain: Fx per s3 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N/m"/>
+    <Float64 name="K[1,6]" valueReference="78" description="Designed gain: Fx per x1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.s/m"/>
+    <Float64 name="K[1,7]" valueReference="79" description="Designed gain: Fx per z1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.s/m"/>
+    <Float64 name="K[1,8]" valueReference="80" description="Designed gain: Fx per theta1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.s/rad"/>
+    <Float64 name="K[1,9]" valueReference="81" description="Designed gain: Fx per theta2_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.s/rad"/>
+    <Float64 name="K[1,10]" valueReference="82" description="Designed gain: Fx per s3_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.s/m"/>
+    <Float64 name="K[2,1]" valueReference="83" description="Designed gain: Fz per x1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N/m"/>
+    <Float64 name="K[2,2]" valueReference="84" description="Designed gain: Fz per z1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N/m"/>
+    <Float64 name="K[2,3]" valueReference="85" description="Designed gain: Fz per theta1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N/rad"/>
+    <Float64 name="K[2,4]" valueReference="86" description="Designed gain: Fz per theta2 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N/rad"/>
+    <Float64 name="K[2,5]" valueReference="87" description="Designed gain: Fz per s3 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N/m"/>
+    <Float64 name="K[2,6]" valueReference="88" description="Designed gain: Fz per x1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.s/m"/>
+    <Float64 name="K[2,7]" valueReference="89" description="Designed gain: Fz per z1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.s/m"/>
+    <Float64 name="K[2,8]" valueReference="90" description="Designed gain: Fz per theta1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.s/rad"/>
+    <Float64 name="K[2,9]" valueReference="91" description="Designed gain: Fz per theta2_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.s/rad"/>
+    <Float64 name="K[2,10]" valueReference="92" description="Designed gain: Fz per s3_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.s/m"/>
+    <Float64 name="K[3,1]" valueReference="93" description="Designed gain: My per x1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.m/m"/>
+    <Float64 name="K[3,2]" valueReference="94" description="Designed gain: My per z1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.m/m"/>
+    <Float64 name="K[3,3]" valueReference="95" description="Designed gain: My per theta1 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.m/rad"/>
+    <Float64 name="K[3,4]" valueReference="96" description="Designed gain: My per theta2 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.m/rad"/>
+    <Float64 name="K[3,5]" valueReference="97" description="Designed gain: My per s3 (relative to the rigid seat motion)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.m/m"/>
+    <Float64 name="K[3,6]" valueReference="98" description="Designed gain: My per x1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.m.s/m"/>
+    <Float64 name="K[3,7]" valueReference="99" description="Designed gain: My per z1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.m.s/m"/>
+    <Float64 name="K[3,8]" valueReference="100" description="Designed gain: My per theta1_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.m.s/rad"/>
+    <Float64 name="K[3,9]" valueReference="101" description="Designed gain: My per theta2_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.m.s/rad"/>
+    <Float64 name="K[3,10]" valueReference="102" description="Designed gain: My per s3_dot (absolute)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="N.m.s/m"/>
+    <Float64 name="cl_pole_re[1]" valueReference="103" description="Achieved closed-loop pole 1: real part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_re[2]" valueReference="104" description="Achieved closed-loop pole 2: real part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_re[3]" valueReference="105" description="Achieved closed-loop pole 3: real part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_re[4]" valueReference="106" description="Achieved closed-loop pole 4: real part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_re[5]" valueReference="107" description="Achieved closed-loop pole 5: real part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_re[6]" valueReference="108" description="Achieved closed-loop pole 6: real part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_re[7]" valueReference="109" description="Achieved closed-loop pole 7: real part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_re[8]" valueReference="110" description="Achieved closed-loop pole 8: real part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_re[9]" valueReference="111" description="Achieved closed-loop pole 9: real part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_re[10]" valueReference="112" description="Achieved closed-loop pole 10: real part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_im[1]" valueReference="113" description="Achieved closed-loop pole 1: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_im[2]" valueReference="114" description="Achieved closed-loop pole 2: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_im[3]" valueReference="115" description="Achieved closed-loop pole 3: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_im[4]" valueReference="116" description="Achieved closed-loop pole 4: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_im[5]" valueReference="117" description="Achieved closed-loop pole 5: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_im[6]" valueReference="118" description="Achieved closed-loop pole 6: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_im[7]" valueReference="119" description="Achieved closed-loop pole 7: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_im[8]" valueReference="120" description="Achieved closed-loop pole 8: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_im[9]" valueReference="121" description="Achieved closed-loop pole 9: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="cl_pole_im[10]" valueReference="122" description="Achieved closed-loop pole 10: imaginary part" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="1/s"/>
+    <Float64 name="time" valueReference="123" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
     <Float64 name="event_indicators" valueReference="124" description="Event indicators of Model Exchange: an event is due where one changes sign" causality="local" variability="continuous" initial="calculated">
       <Dimension start="3"/>
     </Float64>

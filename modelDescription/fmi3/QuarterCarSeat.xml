@@ -61,6 +61,22 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
+    <Float64Type name="s" unit="s"/>
+    <Float64Type name="kg" unit="kg"/>
+    <Float64Type name="N/m" unit="N/m"/>
+    <Float64Type name="N.s/m" unit="N.s/m"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="1/m" unit="1/m"/>
+    <Float64Type name="m [mm]" unit="m" displayUnit="mm"/>
+    <Float64Type name="Hz" unit="Hz"/>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="rad [deg]" unit="rad" displayUnit="deg"/>
+    <Float64Type name="rad/s" unit="rad/s"/>
+    <Float64Type name="m/s2 [g]" unit="m/s2" displayUnit="g"/>
+    <Float64Type name="rad/s2" unit="rad/s2"/>
+    <Float64Type name="m3" unit="m3"/>
+    <Float64Type name="m/s2" unit="m/s2"/>
     <EnumerationType name="RoadMode">
       <Item name="iso8608" value="1" description="ISO 8608 random road of class road_class at speed, seed, band n_min..n_max"/>
       <Item name="sine" value="2" description="road_z = sine_amplitude sin(2 pi sine_frequency t) from t = 0"/>
@@ -86,52 +102,52 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="30.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="sprung_mass" valueReference="0" description="Sprung mass (cab floor, a quarter of the vehicle body)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="300.0"/>
-    <Float64 name="unsprung_mass" valueReference="1" description="Unsprung mass (wheel, hub, brake, axle share)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="40.0"/>
-    <Float64 name="suspension_stiffness" valueReference="2" description="Suspension spring between unsprung and sprung mass" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="20000.0"/>
-    <Float64 name="suspension_damping" valueReference="3" description="Suspension damper between unsprung and sprung mass" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="1500.0"/>
-    <Float64 name="tyre_stiffness" valueReference="4" description="Tyre vertical stiffness (point contact, no tyre damping)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="200000.0"/>
-    <Float64 name="seat_mass" valueReference="5" description="Seat frame mass (cushion, pan, slide) above the seat suspension" causality="parameter" variability="fixed" initial="exact" unit="kg" start="10.0"/>
-    <Float64 name="seat_stiffness" valueReference="6" description="Seat suspension spring between sprung mass and seat frame (default: a stiff mount, seat = sprung mass as in B6; a passive suspension seat is about 8e3)" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="1000000.0"/>
-    <Float64 name="seat_damping" valueReference="7" description="Seat suspension damper between sprung mass and seat frame (a passive suspension seat is about 400)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="2000.0"/>
+    <Float64 name="sprung_mass" valueReference="0" description="Sprung mass (cab floor, a quarter of the vehicle body)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="300.0"/>
+    <Float64 name="unsprung_mass" valueReference="1" description="Unsprung mass (wheel, hub, brake, axle share)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="40.0"/>
+    <Float64 name="suspension_stiffness" valueReference="2" description="Suspension spring between unsprung and sprung mass" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="20000.0"/>
+    <Float64 name="suspension_damping" valueReference="3" description="Suspension damper between unsprung and sprung mass" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="1500.0"/>
+    <Float64 name="tyre_stiffness" valueReference="4" description="Tyre vertical stiffness (point contact, no tyre damping)" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="200000.0"/>
+    <Float64 name="seat_mass" valueReference="5" description="Seat frame mass (cushion, pan, slide) above the seat suspension" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="10.0"/>
+    <Float64 name="seat_stiffness" valueReference="6" description="Seat suspension spring between sprung mass and seat frame (default: a stiff mount, seat = sprung mass as in B6; a passive suspension seat is about 8e3)" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="1000000.0"/>
+    <Float64 name="seat_damping" valueReference="7" description="Seat suspension damper between sprung mass and seat frame (a passive suspension seat is about 400)" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="2000.0"/>
     <Enumeration name="road_mode" valueReference="8" description="Road source: iso8608, sine, bump or external (input road_z)" causality="parameter" variability="fixed" initial="exact" declaredType="RoadMode" start="1"/>
     <Enumeration name="road_class" valueReference="9" description="ISO 8608 road class A..H: Gd(n0) = 16e-6 * 4^(class index) m3" causality="parameter" variability="fixed" initial="exact" declaredType="RoadClass" start="3"/>
-    <Float64 name="speed" valueReference="10" description="Vehicle speed: road distance = speed * time (&gt; 0 in iso8608 and bump modes)" causality="parameter" variability="fixed" initial="exact" unit="m/s" start="20.0"/>
+    <Float64 name="speed" valueReference="10" description="Vehicle speed: road distance = speed * time (&gt; 0 in iso8608 and bump modes)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" start="20.0"/>
     <Int32 name="seed" valueReference="11" description="Seed of the ISO 8608 profile (SplitMix64): same seed, same road" causality="parameter" variability="fixed" initial="exact" start="1"/>
-    <Float64 name="n_min" valueReference="12" description="Lowest spatial frequency of the ISO 8608 profile, cycles/m" causality="parameter" variability="fixed" initial="exact" unit="1/m" start="0.011"/>
-    <Float64 name="n_max" valueReference="13" description="Highest spatial frequency of the ISO 8608 profile, cycles/m" causality="parameter" variability="fixed" initial="exact" unit="1/m" start="2.83"/>
+    <Float64 name="n_min" valueReference="12" description="Lowest spatial frequency of the ISO 8608 profile, cycles/m" causality="parameter" variability="fixed" initial="exact" declaredType="1/m" start="0.011"/>
+    <Float64 name="n_max" valueReference="13" description="Highest spatial frequency of the ISO 8608 profile, cycles/m" causality="parameter" variability="fixed" initial="exact" declaredType="1/m" start="2.83"/>
     <Int32 name="road_lines_per_octave" valueReference="14" description="Cosine lines per octave of the ISO 8608 profile (cost: one cosine per line and wheel per step)" causality="parameter" variability="fixed" initial="exact" start="32"/>
-    <Float64 name="road_fade_in_length" valueReference="15" description="The ISO 8608 profile fades in from 0 over this road length (raised cosine), so the vehicle starts in equilibrium; 0: no fade" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" start="10.0"/>
-    <Float64 name="sine_amplitude" valueReference="16" description="Sine mode: road height amplitude" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" start="0.01"/>
-    <Float64 name="sine_frequency" valueReference="17" description="Sine mode: temporal frequency at the wheel" causality="parameter" variability="fixed" initial="exact" unit="Hz" start="1.0"/>
-    <Float64 name="bump_height" valueReference="18" description="Bump mode: height of the half-cosine bump" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" start="0.05"/>
-    <Float64 name="bump_length" valueReference="19" description="Bump mode: length of the bump along the road" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" start="1.0"/>
-    <Float64 name="bump_position" valueReference="20" description="Bump mode: road distance from the front wheel&apos;s start to the bump&apos;s start" causality="parameter" variability="fixed" initial="exact" unit="m" displayUnit="mm" start="10.0"/>
-    <Float64 name="seat_Fx" valueReference="21" description="Occupant&apos;s fore-and-aft load on the seat (plant output seat_Fx); accepted, not used: a quarter car has no fore-and-aft freedom" causality="input" variability="continuous" unit="N" min="-1000000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="seat_Fz" valueReference="22" description="Occupant&apos;s dynamic vertical load on the seat along +Z (plant output seat_Fz); acts on the seat frame" causality="input" variability="continuous" unit="N" min="-1000000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="seat_My" valueReference="23" description="Occupant&apos;s pitch moment on the seat (plant output seat_My); accepted, not used: a quarter car has no pitch freedom" causality="input" variability="continuous" unit="N.m" min="-1000000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="road_z" valueReference="24" description="External mode: road height under the tyre (held over each step)" causality="input" variability="continuous" unit="m" displayUnit="mm" min="-1000.0" max="1000.0" start="0.0"/>
-    <Float64 name="seat_x" valueReference="25" description="Seat fore-and-aft displacement (always 0: no fore-and-aft freedom)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="seat_z" valueReference="26" description="Seat vertical displacement (up +): the seat frame" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="seat_pitch" valueReference="27" description="Seat pitch (always 0: no pitch freedom)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="seat_vx" valueReference="28" description="Seat fore-and-aft velocity (always 0)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="seat_vz" valueReference="29" description="Seat vertical velocity" causality="output" variability="continuous" initial="calculated" derivative="26" unit="m/s"/>
-    <Float64 name="seat_pitch_rate" valueReference="30" description="Seat pitch rate (always 0)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="seat_ax" valueReference="31" description="Absolute seat fore-and-aft acceleration (always 0)" causality="output" variability="continuous" initial="calculated" unit="m/s2" displayUnit="g"/>
-    <Float64 name="seat_az" valueReference="32" description="Absolute seat vertical acceleration (without g; feeds through from seat_Fz)" causality="output" variability="continuous" initial="calculated" derivative="29" unit="m/s2" displayUnit="g"/>
-    <Float64 name="seat_pitch_acc" valueReference="33" description="Seat pitch acceleration (always 0)" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="road_z_front" valueReference="34" description="Road height under the tyre (generated, or road_z in external mode)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="sprung_z" valueReference="35" description="Sprung mass (cab floor) vertical displacement" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="unsprung_z" valueReference="36" description="Unsprung mass vertical displacement" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="sprung_az" valueReference="37" description="Absolute sprung mass vertical acceleration" causality="output" variability="continuous" initial="calculated" derivative="43" unit="m/s2" displayUnit="g"/>
-    <Float64 name="suspension_deflection" valueReference="38" description="Suspension deflection sprung_z - unsprung_z (extension +)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="seat_suspension_deflection" valueReference="39" description="Seat suspension deflection seat_z - sprung_z (extension +)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="road_Gd_n0" valueReference="40" description="ISO 8608 Gd(n0) of road_class at n0 = 0.1 cycles/m" causality="calculatedParameter" variability="fixed" initial="calculated" unit="m3"/>
-    <Float64 name="road_rms" valueReference="41" description="Standard deviation of the ISO 8608 road of road_class over n_min..n_max" causality="calculatedParameter" variability="fixed" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="unsprung_vz" valueReference="42" description="Unsprung mass vertical velocity (a continuous state in Model Exchange)" causality="local" variability="continuous" initial="calculated" derivative="36" unit="m/s"/>
-    <Float64 name="sprung_vz" valueReference="43" description="Sprung mass vertical velocity (a continuous state in Model Exchange)" causality="local" variability="continuous" initial="calculated" derivative="35" unit="m/s"/>
-    <Float64 name="unsprung_az" valueReference="44" description="Absolute unsprung mass vertical acceleration (the derivative of unsprung_vz)" causality="local" variability="continuous" initial="calculated" derivative="42" unit="m/s2"/>
-    <Float64 name="time" valueReference="45" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="road_fade_in_length" valueReference="15" description="The ISO 8608 profile fades in from 0 over this road length (raised cosine), so the vehicle starts in equilibrium; 0: no fade" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="10.0"/>
+    <Float64 name="sine_amplitude" valueReference="16" description="Sine mode: road height amplitude" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0.01"/>
+    <Float64 name="sine_frequency" valueReference="17" description="Sine mode: temporal frequency at the wheel" causality="parameter" variability="fixed" initial="exact" declaredType="Hz" start="1.0"/>
+    <Float64 name="bump_height" valueReference="18" description="Bump mode: height of the half-cosine bump" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="0.05"/>
+    <Float64 name="bump_length" valueReference="19" description="Bump mode: length of the bump along the road" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="1.0"/>
+    <Float64 name="bump_position" valueReference="20" description="Bump mode: road distance from the front wheel&apos;s start to the bump&apos;s start" causality="parameter" variability="fixed" initial="exact" declaredType="m [mm]" start="10.0"/>
+    <Float64 name="seat_Fx" valueReference="21" description="Occupant&apos;s fore-and-aft load on the seat (plant output seat_Fx); accepted, not used: a quarter car has no fore-and-aft freedom" causality="input" variability="continuous" declaredType="N" min="-1000000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="seat_Fz" valueReference="22" description="Occupant&apos;s dynamic vertical load on the seat along +Z (plant output seat_Fz); acts on the seat frame" causality="input" variability="continuous" declaredType="N" min="-1000000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="seat_My" valueReference="23" description="Occupant&apos;s pitch moment on the seat (plant output seat_My); accepted, not used: a quarter car has no pitch freedom" causality="input" variability="continuous" declaredType="N.m" min="-1000000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="road_z" valueReference="24" description="External mode: road height under the tyre (held over each step)" causality="input" variability="continuous" declaredType="m [mm]" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="seat_x" valueReference="25" description="Seat fore-and-aft displacement (always 0: no fore-and-aft freedom)" causality="output" variability="continuous" initial="calculated" declaredType="m [mm]"/>
+    <Float64 name="seat_z" valueReference="26" description="Seat vertical displacement (up +): the seat frame" causality="output" variability="continuous" initial="calculated" declaredType="m [mm]"/>
+    <Float64 name="seat_pitch" valueReference="27" description="Seat pitch (always 0: no pitch freedom)" causality="output" variability="continuous" initial="calculated" declaredType="rad [deg]"/>
+    <Float64 name="seat_vx" valueReference="28" description="Seat fore-and-aft velocity (always 0)" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="seat_vz" valueReference="29" description="Seat vertical velocity" causality="output" variability="continuous" initial="calculated" derivative="26" declaredType="m/s"/>
+    <Float64 name="seat_pitch_rate" valueReference="30" description="Seat pitch rate (always 0)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s"/>
+    <Float64 name="seat_ax" valueReference="31" description="Absolute seat fore-and-aft acceleration (always 0)" causality="output" variability="continuous" initial="calculated" declaredType="m/s2 [g]"/>
+    <Float64 name="seat_az" valueReference="32" description="Absolute seat vertical acceleration (without g; feeds through from seat_Fz)" causality="output" variability="continuous" initial="calculated" derivative="29" declaredType="m/s2 [g]"/>
+    <Float64 name="seat_pitch_acc" valueReference="33" description="Seat pitch acceleration (always 0)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2"/>
+    <Float64 name="road_z_front" valueReference="34" description="Road height under the tyre (generated, or road_z in external mode)" causality="output" variability="continuous" initial="calculated" declaredType="m [mm]"/>
+    <Float64 name="sprung_z" valueReference="35" description="Sprung mass (cab floor) vertical displacement" causality="output" variability="continuous" initial="calculated" declaredType="m [mm]"/>
+    <Float64 name="unsprung_z" valueReference="36" description="Unsprung mass vertical displacement" causality="output" variability="continuous" initial="calculated" declaredType="m [mm]"/>
+    <Float64 name="sprung_az" valueReference="37" description="Absolute sprung mass vertical acceleration" causality="output" variability="continuous" initial="calculated" derivative="43" declaredType="m/s2 [g]"/>
+    <Float64 name="suspension_deflection" valueReference="38" description="Suspension deflection sprung_z - unsprung_z (extension +)" causality="output" variability="continuous" initial="calculated" declaredType="m [mm]"/>
+    <Float64 name="seat_suspension_deflection" valueReference="39" description="Seat suspension deflection seat_z - sprung_z (extension +)" causality="output" variability="continuous" initial="calculated" declaredType="m [mm]"/>
+    <Float64 name="road_Gd_n0" valueReference="40" description="ISO 8608 Gd(n0) of road_class at n0 = 0.1 cycles/m" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="m3"/>
+    <Float64 name="road_rms" valueReference="41" description="Standard deviation of the ISO 8608 road of road_class over n_min..n_max" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="m [mm]"/>
+    <Float64 name="unsprung_vz" valueReference="42" description="Unsprung mass vertical velocity (a continuous state in Model Exchange)" causality="local" variability="continuous" initial="calculated" derivative="36" declaredType="m/s"/>
+    <Float64 name="sprung_vz" valueReference="43" description="Sprung mass vertical velocity (a continuous state in Model Exchange)" causality="local" variability="continuous" initial="calculated" derivative="35" declaredType="m/s"/>
+    <Float64 name="unsprung_az" valueReference="44" description="Absolute unsprung mass vertical acceleration (the derivative of unsprung_vz)" causality="local" variability="continuous" initial="calculated" derivative="42" declaredType="m/s2"/>
+    <Float64 name="time" valueReference="45" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="25" dependencies=""/>

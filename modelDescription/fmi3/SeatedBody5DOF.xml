@@ -60,6 +60,25 @@
       <DisplayUnit name="ms" factor="1000.0"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="s" unit="s"/>
+    <Float64Type name="kg" unit="kg"/>
+    <Float64Type name="kg.m2" unit="kg.m2"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="N/m" unit="N/m"/>
+    <Float64Type name="N.m/rad" unit="N.m/rad"/>
+    <Float64Type name="N.s/m" unit="N.s/m"/>
+    <Float64Type name="N.m.s/rad" unit="N.m.s/rad"/>
+    <Float64Type name="m/s2" unit="m/s2"/>
+    <Float64Type name="m [mm]" unit="m" displayUnit="mm"/>
+    <Float64Type name="rad [deg]" unit="rad" displayUnit="deg"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="rad/s" unit="rad/s"/>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="N.m" unit="N.m"/>
+    <Float64Type name="rad/s2" unit="rad/s2"/>
+    <Float64Type name="m/s2 [g]" unit="m/s2" displayUnit="g"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls refused with fmi3Error or fmi3Fatal, and why"/>
     <Category name="logStatusWarning" description="Calls that returned fmi3Warning or fmi3Discard"/>
@@ -68,64 +87,64 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="m1" valueReference="0" description="Mass of body 1 (femur, pelvis, vertebra)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="45.05764875"/>
-    <Float64 name="m2" valueReference="1" description="Mass of body 2 (head and neck)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="5.205"/>
-    <Float64 name="m3" valueReference="2" description="Mass of element 3 (viscera)" causality="parameter" variability="fixed" initial="exact" unit="kg" start="7.5"/>
-    <Float64 name="J1" valueReference="3" description="Pitch inertia of body 1 about its centre of mass G1" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="2.2706212052457393"/>
-    <Float64 name="J2" valueReference="4" description="Pitch inertia of body 2 about its centre of mass G2" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0.02819428077999645"/>
-    <Float64 name="d1x" valueReference="5" description="Forward offset of G1 from seat contact point P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.08131525880767079"/>
-    <Float64 name="d1z" valueReference="6" description="Upward offset of G1 from seat contact point P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.2961589454403122"/>
-    <Float64 name="nx" valueReference="7" description="Forward offset of neck pivot N from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.02"/>
-    <Float64 name="nz" valueReference="8" description="Upward offset of neck pivot N from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.6932999999999999"/>
-    <Float64 name="hx" valueReference="9" description="Forward offset of head centre G2 from neck pivot N (head axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.02"/>
-    <Float64 name="hz" valueReference="10" description="Upward offset of head centre G2 from neck pivot N (head axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.12140142000000001"/>
-    <Float64 name="vx" valueReference="11" description="Forward offset of viscera equilibrium point V from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.06"/>
-    <Float64 name="vz" valueReference="12" description="Upward offset of viscera equilibrium point V from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.25"/>
+    <Float64 name="m1" valueReference="0" description="Mass of body 1 (femur, pelvis, vertebra)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="45.05764875"/>
+    <Float64 name="m2" valueReference="1" description="Mass of body 2 (head and neck)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="5.205"/>
+    <Float64 name="m3" valueReference="2" description="Mass of element 3 (viscera)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" start="7.5"/>
+    <Float64 name="J1" valueReference="3" description="Pitch inertia of body 1 about its centre of mass G1" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" start="2.2706212052457393"/>
+    <Float64 name="J2" valueReference="4" description="Pitch inertia of body 2 about its centre of mass G2" causality="parameter" variability="fixed" initial="exact" declaredType="kg.m2" start="0.02819428077999645"/>
+    <Float64 name="d1x" valueReference="5" description="Forward offset of G1 from seat contact point P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.08131525880767079"/>
+    <Float64 name="d1z" valueReference="6" description="Upward offset of G1 from seat contact point P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.2961589454403122"/>
+    <Float64 name="nx" valueReference="7" description="Forward offset of neck pivot N from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.02"/>
+    <Float64 name="nz" valueReference="8" description="Upward offset of neck pivot N from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.6932999999999999"/>
+    <Float64 name="hx" valueReference="9" description="Forward offset of head centre G2 from neck pivot N (head axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.02"/>
+    <Float64 name="hz" valueReference="10" description="Upward offset of head centre G2 from neck pivot N (head axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.12140142000000001"/>
+    <Float64 name="vx" valueReference="11" description="Forward offset of viscera equilibrium point V from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.06"/>
+    <Float64 name="vz" valueReference="12" description="Upward offset of viscera equilibrium point V from P1 (body-1 axes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.25"/>
     <Float64 name="ex" valueReference="13" description="Forward component of the unit viscera sliding axis (body-1 axes)" causality="parameter" variability="fixed" initial="exact" start="0.0"/>
     <Float64 name="ez" valueReference="14" description="Upward component of the unit viscera sliding axis (body-1 axes)" causality="parameter" variability="fixed" initial="exact" start="1.0"/>
-    <Float64 name="kx" valueReference="15" description="Fore-aft seat spring stiffness between seat point O and P1" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="5500.0"/>
-    <Float64 name="kz" valueReference="16" description="Vertical seat spring stiffness between seat point O and P1" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="90400.0"/>
-    <Float64 name="ktheta" valueReference="17" description="Rotational seat spring stiffness between seat and body 1" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" start="737.0"/>
-    <Float64 name="kh" valueReference="18" description="Rotational neck spring stiffness between body 1 and head" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" start="33.0"/>
-    <Float64 name="kv" valueReference="19" description="Viscera spring stiffness along the viscera axis" causality="parameter" variability="fixed" initial="exact" unit="N/m" start="17200.0"/>
-    <Float64 name="cx" valueReference="20" description="Fore-aft seat damping (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="340.0"/>
-    <Float64 name="cz" valueReference="21" description="Vertical seat damping (from the sourced damping ratio 0.475)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="2170.0"/>
-    <Float64 name="ctheta" valueReference="22" description="Rotational seat damping (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" start="43.5"/>
-    <Float64 name="ch" valueReference="23" description="Rotational neck damping (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" start="1.02"/>
-    <Float64 name="cv" valueReference="24" description="Viscera damping along the viscera axis (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="251.0"/>
-    <Float64 name="g" valueReference="25" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" unit="m/s2" start="9.81"/>
-    <Float64 name="seat_x" valueReference="26" description="Seat fore-and-aft displacement at O (forward +)" causality="input" variability="continuous" unit="m" displayUnit="mm" min="-1000.0" max="1000.0" start="0.0"/>
-    <Float64 name="seat_z" valueReference="27" description="Seat vertical displacement at O (up +)" causality="input" variability="continuous" unit="m" displayUnit="mm" min="-1000.0" max="1000.0" start="0.0"/>
-    <Float64 name="seat_pitch" valueReference="28" description="Seat pitch about O (forward lean +)" causality="input" variability="continuous" unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
-    <Float64 name="seat_vx" valueReference="29" description="Seat fore-and-aft velocity (derivative of seat_x)" causality="input" variability="continuous" unit="m/s" min="-10000.0" max="10000.0" start="0.0"/>
-    <Float64 name="seat_vz" valueReference="30" description="Seat vertical velocity (derivative of seat_z)" causality="input" variability="continuous" unit="m/s" min="-10000.0" max="10000.0" start="0.0"/>
-    <Float64 name="seat_pitch_rate" valueReference="31" description="Seat pitch rate (derivative of seat_pitch)" causality="input" variability="continuous" unit="rad/s" min="-10000.0" max="10000.0" start="0.0"/>
-    <Float64 name="Fx" valueReference="32" description="Actuator fore-and-aft force on body 1 at P1 (reaction on the seat)" causality="input" variability="continuous" unit="N" min="-1000000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="Fz" valueReference="33" description="Actuator vertical force on body 1 at P1 (reaction on the seat)" causality="input" variability="continuous" unit="N" min="-1000000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="My" valueReference="34" description="Actuator pitch moment on body 1 (reaction on the seat)" causality="input" variability="continuous" unit="N.m" min="-1000000000.0" max="1000000000.0" start="0.0"/>
-    <Float64 name="x1" valueReference="35" description="x1 fore-and-aft displacement of the seat contact point P1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="z1" valueReference="36" description="z1 vertical displacement of P1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="theta1" valueReference="37" description="theta1 pitch of body 1 (femur, pelvis, vertebra), forward + (from static equilibrium)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="theta2" valueReference="38" description="theta2 pitch of the head and neck, forward + (from static equilibrium)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="s3" valueReference="39" description="s3 viscera displacement along its axis in body 1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
-    <Float64 name="x1_dot" valueReference="40" description="Rate of fore-and-aft displacement of the seat contact point P1" causality="output" variability="continuous" initial="calculated" derivative="35" unit="m/s"/>
-    <Float64 name="z1_dot" valueReference="41" description="Rate of vertical displacement of P1" causality="output" variability="continuous" initial="calculated" derivative="36" unit="m/s"/>
-    <Float64 name="theta1_dot" valueReference="42" description="Rate of pitch of body 1 (femur, pelvis, vertebra), forward +" causality="output" variability="continuous" initial="calculated" derivative="37" unit="rad/s"/>
-    <Float64 name="theta2_dot" valueReference="43" description="Rate of pitch of the head and neck, forward +" causality="output" variability="continuous" initial="calculated" derivative="38" unit="rad/s"/>
-    <Float64 name="s3_dot" valueReference="44" description="Rate of viscera displacement along its axis in body 1" causality="output" variability="continuous" initial="calculated" derivative="39" unit="m/s"/>
-    <Float64 name="x1_ddot" valueReference="45" description="Absolute acceleration of fore-and-aft displacement of the seat contact point P1" causality="output" variability="continuous" initial="calculated" derivative="40" unit="m/s2"/>
-    <Float64 name="z1_ddot" valueReference="46" description="Absolute acceleration of vertical displacement of P1" causality="output" variability="continuous" initial="calculated" derivative="41" unit="m/s2"/>
-    <Float64 name="theta1_ddot" valueReference="47" description="Absolute acceleration of pitch of body 1 (femur, pelvis, vertebra), forward +" causality="output" variability="continuous" initial="calculated" derivative="42" unit="rad/s2"/>
-    <Float64 name="theta2_ddot" valueReference="48" description="Absolute acceleration of pitch of the head and neck, forward +" causality="output" variability="continuous" initial="calculated" derivative="43" unit="rad/s2"/>
-    <Float64 name="s3_ddot" valueReference="49" description="Absolute acceleration of viscera displacement along its axis in body 1" causality="output" variability="continuous" initial="calculated" derivative="44" unit="m/s2"/>
-    <Float64 name="head_ax" valueReference="50" description="Absolute fore-and-aft acceleration of the head point (linearised; G2 unless head_point_x, head_point_z move it)" causality="output" variability="continuous" initial="calculated" unit="m/s2" displayUnit="g"/>
-    <Float64 name="head_az" valueReference="51" description="Absolute vertical acceleration of the head point (linearised, without g; G2 unless head_point_x, head_point_z move it)" causality="output" variability="continuous" initial="calculated" unit="m/s2" displayUnit="g"/>
-    <Float64 name="seat_Fx" valueReference="52" description="Fore-and-aft force of the body on the seat at O: kx (x1-xs) + cx (x1&apos;-xs&apos;) - Fx" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="seat_Fz" valueReference="53" description="Vertical force of the body on the seat at O, dynamic part (without the weight m_t g): kz (z1-zs) + cz (z1&apos;-zs&apos;) - Fz" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="seat_My" valueReference="54" description="Pitch moment of the body on the seat about O, dynamic part: ktheta (theta1 - thetas) + ctheta (theta1&apos; - thetas&apos;) - My" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="head_point_x" valueReference="55" description="Forward offset of the head measurement point (head_ax, head_az) from the head centre G2 (head axes); 0 = G2" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
-    <Float64 name="head_point_z" valueReference="56" description="Upward offset of the head measurement point (head_ax, head_az) from the head centre G2 (head axes); 0 = G2" causality="parameter" variability="fixed" initial="exact" unit="m" start="0.0"/>
-    <Float64 name="time" valueReference="57" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="kx" valueReference="15" description="Fore-aft seat spring stiffness between seat point O and P1" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="5500.0"/>
+    <Float64 name="kz" valueReference="16" description="Vertical seat spring stiffness between seat point O and P1" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="90400.0"/>
+    <Float64 name="ktheta" valueReference="17" description="Rotational seat spring stiffness between seat and body 1" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad" start="737.0"/>
+    <Float64 name="kh" valueReference="18" description="Rotational neck spring stiffness between body 1 and head" causality="parameter" variability="fixed" initial="exact" declaredType="N.m/rad" start="33.0"/>
+    <Float64 name="kv" valueReference="19" description="Viscera spring stiffness along the viscera axis" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" start="17200.0"/>
+    <Float64 name="cx" valueReference="20" description="Fore-aft seat damping (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="340.0"/>
+    <Float64 name="cz" valueReference="21" description="Vertical seat damping (from the sourced damping ratio 0.475)" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="2170.0"/>
+    <Float64 name="ctheta" valueReference="22" description="Rotational seat damping (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" declaredType="N.m.s/rad" start="43.5"/>
+    <Float64 name="ch" valueReference="23" description="Rotational neck damping (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" declaredType="N.m.s/rad" start="1.02"/>
+    <Float64 name="cv" valueReference="24" description="Viscera damping along the viscera axis (from an assumed damping ratio)" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" start="251.0"/>
+    <Float64 name="g" valueReference="25" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" start="9.81"/>
+    <Float64 name="seat_x" valueReference="26" description="Seat fore-and-aft displacement at O (forward +)" causality="input" variability="continuous" declaredType="m [mm]" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="seat_z" valueReference="27" description="Seat vertical displacement at O (up +)" causality="input" variability="continuous" declaredType="m [mm]" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="seat_pitch" valueReference="28" description="Seat pitch about O (forward lean +)" causality="input" variability="continuous" declaredType="rad [deg]" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="seat_vx" valueReference="29" description="Seat fore-and-aft velocity (derivative of seat_x)" causality="input" variability="continuous" declaredType="m/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <Float64 name="seat_vz" valueReference="30" description="Seat vertical velocity (derivative of seat_z)" causality="input" variability="continuous" declaredType="m/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <Float64 name="seat_pitch_rate" valueReference="31" description="Seat pitch rate (derivative of seat_pitch)" causality="input" variability="continuous" declaredType="rad/s" min="-10000.0" max="10000.0" start="0.0"/>
+    <Float64 name="Fx" valueReference="32" description="Actuator fore-and-aft force on body 1 at P1 (reaction on the seat)" causality="input" variability="continuous" declaredType="N" min="-1000000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="Fz" valueReference="33" description="Actuator vertical force on body 1 at P1 (reaction on the seat)" causality="input" variability="continuous" declaredType="N" min="-1000000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="My" valueReference="34" description="Actuator pitch moment on body 1 (reaction on the seat)" causality="input" variability="continuous" declaredType="N.m" min="-1000000000.0" max="1000000000.0" start="0.0"/>
+    <Float64 name="x1" valueReference="35" description="x1 fore-and-aft displacement of the seat contact point P1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated" declaredType="m [mm]"/>
+    <Float64 name="z1" valueReference="36" description="z1 vertical displacement of P1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated" declaredType="m [mm]"/>
+    <Float64 name="theta1" valueReference="37" description="theta1 pitch of body 1 (femur, pelvis, vertebra), forward + (from static equilibrium)" causality="output" variability="continuous" initial="calculated" declaredType="rad [deg]"/>
+    <Float64 name="theta2" valueReference="38" description="theta2 pitch of the head and neck, forward + (from static equilibrium)" causality="output" variability="continuous" initial="calculated" declaredType="rad [deg]"/>
+    <Float64 name="s3" valueReference="39" description="s3 viscera displacement along its axis in body 1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated" declaredType="m [mm]"/>
+    <Float64 name="x1_dot" valueReference="40" description="Rate of fore-and-aft displacement of the seat contact point P1" causality="output" variability="continuous" initial="calculated" derivative="35" declaredType="m/s"/>
+    <Float64 name="z1_dot" valueReference="41" description="Rate of vertical displacement of P1" causality="output" variability="continuous" initial="calculated" derivative="36" declaredType="m/s"/>
+    <Float64 name="theta1_dot" valueReference="42" description="Rate of pitch of body 1 (femur, pelvis, vertebra), forward +" causality="output" variability="continuous" initial="calculated" derivative="37" declaredType="rad/s"/>
+    <Float64 name="theta2_dot" valueReference="43" description="Rate of pitch of the head and neck, forward +" causality="output" variability="continuous" initial="calculated" derivative="38" declaredType="rad/s"/>
+    <Float64 name="s3_dot" valueReference="44" description="Rate of viscera displacement along its axis in body 1" causality="output" variability="continuous" initial="calculated" derivative="39" declaredType="m/s"/>
+    <Float64 name="x1_ddot" valueReference="45" description="Absolute acceleration of fore-and-aft displacement of the seat contact point P1" causality="output" variability="continuous" initial="calculated" derivative="40" declaredType="m/s2"/>
+    <Float64 name="z1_ddot" valueReference="46" description="Absolute acceleration of vertical displacement of P1" causality="output" variability="continuous" initial="calculated" derivative="41" declaredType="m/s2"/>
+    <Float64 name="theta1_ddot" valueReference="47" description="Absolute acceleration of pitch of body 1 (femur, pelvis, vertebra), forward +" causality="output" variability="continuous" initial="calculated" derivative="42" declaredType="rad/s2"/>
+    <Float64 name="theta2_ddot" valueReference="48" description="Absolute acceleration of pitch of the head and neck, forward +" causality="output" variability="continuous" initial="calculated" derivative="43" declaredType="rad/s2"/>
+    <Float64 name="s3_ddot" valueReference="49" description="Absolute acceleration of viscera displacement along its axis in body 1" causality="output" variability="continuous" initial="calculated" derivative="44" declaredType="m/s2"/>
+    <Float64 name="head_ax" valueReference="50" description="Absolute fore-and-aft acceleration of the head point (linearised; G2 unless head_point_x, head_point_z move it)" causality="output" variability="continuous" initial="calculated" declaredType="m/s2 [g]"/>
+    <Float64 name="head_az" valueReference="51" description="Absolute vertical acceleration of the head point (linearised, without g; G2 unless head_point_x, head_point_z move it)" causality="output" variability="continuous" initial="calculated" declaredType="m/s2 [g]"/>
+    <Float64 name="seat_Fx" valueReference="52" description="Fore-and-aft force of the body on the seat at O: kx (x1-xs) + cx (x1&apos;-xs&apos;) - Fx" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="seat_Fz" valueReference="53" description="Vertical force of the body on the seat at O, dynamic part (without the weight m_t g): kz (z1-zs) + cz (z1&apos;-zs&apos;) - Fz" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="seat_My" valueReference="54" description="Pitch moment of the body on the seat about O, dynamic part: ktheta (theta1 - thetas) + ctheta (theta1&apos; - thetas&apos;) - My" causality="output" variability="continuous" initial="calculated" declaredType="N.m"/>
+    <Float64 name="head_point_x" valueReference="55" description="Forward offset of the head measurement point (head_ax, head_az) from the head centre G2 (head axes); 0 = G2" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0"/>
+    <Float64 name="head_point_z" valueReference="56" description="Upward offset of the head measurement point (head_ax, head_az) from the head centre G2 (head axes); 0 = G2" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0.0"/>
+    <Float64 name="time" valueReference="57" description="Simulation time" causality="independent" variability="continuous" declaredType="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="35" dependencies="35" dependenciesKind="dependent"/>

@@ -8,6 +8,12 @@
 //! variables of [`seatvib_fmi2::fmi3::Fmi3Extras`] (`time`, and `event_indicators` with
 //! `<EventIndicator>` for a model with event indicators); the capability flags of FMI 3.0
 //! (`providesAdjointDerivatives`, `hasEventMode="false"`, no early return).
+//!
+//! Units: a Float64 variable takes its unit and display unit from a declared `<Float64Type>`
+//! (one per unit and display unit the table uses, named after them: `m`, `m [mm]`), not from
+//! attributes of its own. Both forms are FMI 3.0; the declared type is the one rust-fmi 0.8's
+//! FMI 3.0 reader accepts (its `<Float64>` has no `unit` attribute), and it keeps the
+//! units in one place.
 
 use std::fmt::Write as _;
 
@@ -97,7 +103,8 @@ pub fn render3(desc: &Description, generation_date_and_time: &str) -> Result<Str
     let _ = writeln!(x, "  <CoSimulation{}/>", cs.0);
 
     render_units_with(desc, &["s"], &mut x);
-    render_types(desc, &mut x);
+    let float_types = float_types(desc);
+    render_types(desc, &float_types, &mut x);
 
     x.push_str("  <LogCategories>\n");
     for (name, description) in crate::LOG_CATEGORIES {
@@ -123,7 +130,7 @@ pub fn render3(desc: &Description, generation_date_and_time: &str) -> Result<Str
             .iter()
             .position(|&d| d == vr)
             .map(|i| desc.states[i]);
-        render_variable(vr, v, derivative_of, &mut x);
+        render_variable(vr, v, derivative_of, &float_types, &mut x);
     }
     let mut t = Attrs::new();
     t.add("name", TIME_NAME)
@@ -131,7 +138,7 @@ pub fn render3(desc: &Description, generation_date_and_time: &str) -> Result<Str
         .add("description", "Simulation time")
         .add("causality", "independent")
         .add("variability", "continuous")
-        .add("unit", "s");
+        .add("declaredType", &float_type_name(Some("s"), None));
     let _ = writeln!(x, "    <Float64{}/>", t.0);
     if let Some((vr, n)) = extras.event_indicators {
         let mut e = Attrs::new();
@@ -155,12 +162,43 @@ pub fn render3(desc: &Description, generation_date_and_time: &str) -> Result<Str
     Ok(x)
 }
 
-fn render_types(desc: &Description, x: &mut String) {
-    let types = desc.info.enum_types;
-    if types.is_empty() {
-        return;
+/// The name of the declared Float64 type of a unit and display unit.
+fn float_type_name(unit: Option<&str>, display_unit: Option<&str>) -> String {
+    match (unit, display_unit) {
+        (Some(u), Some(d)) => format!("{u} [{d}]"),
+        (Some(u), None) => u.to_string(),
+        _ => String::new(),
     }
+}
+
+/// The (unit, display unit) pairs of the Float64 variables, `time`'s `s` first, in order of
+/// appearance.
+fn float_types(desc: &Description) -> Vec<(&'static str, Option<&'static str>)> {
+    let mut out = vec![("s", None)];
+    for v in &desc.variables {
+        if let (VarType::Real, Some(unit)) = (v.var_type, v.unit) {
+            if !out.contains(&(unit, v.display_unit)) {
+                out.push((unit, v.display_unit));
+            }
+        }
+    }
+    out
+}
+
+fn render_types(
+    desc: &Description,
+    float_types: &[(&'static str, Option<&'static str>)],
+    x: &mut String,
+) {
+    let types = desc.info.enum_types;
     x.push_str("  <TypeDefinitions>\n");
+    for &(unit, display) in float_types {
+        let mut a = Attrs::new();
+        a.add("name", &float_type_name(Some(unit), display))
+            .add("unit", unit)
+            .opt("displayUnit", display.unwrap_or(""));
+        let _ = writeln!(x, "    <Float64Type{}/>", a.0);
+    }
     for t in types {
         let _ = writeln!(x, "    <EnumerationType name=\"{}\">", escape(t.name));
         for (i, (name, description)) in t.items.iter().enumerate() {
@@ -175,7 +213,13 @@ fn render_types(desc: &Description, x: &mut String) {
     x.push_str("  </TypeDefinitions>\n");
 }
 
-fn render_variable(vr: usize, v: &Variable, derivative_of: Option<usize>, x: &mut String) {
+fn render_variable(
+    vr: usize,
+    v: &Variable,
+    derivative_of: Option<usize>,
+    float_types: &[(&'static str, Option<&'static str>)],
+    x: &mut String,
+) {
     let tag = match v.var_type {
         VarType::Real => "Float64",
         VarType::Integer => "Int32",
@@ -199,8 +243,10 @@ fn render_variable(vr: usize, v: &Variable, derivative_of: Option<usize>, x: &mu
             if let Some(state) = derivative_of {
                 a.add("derivative", &state.to_string());
             }
-            a.opt("unit", v.unit.unwrap_or(""))
-                .opt("displayUnit", v.display_unit.unwrap_or(""));
+            if let Some(unit) = v.unit {
+                debug_assert!(float_types.contains(&(unit, v.display_unit)));
+                a.add("declaredType", &float_type_name(Some(unit), v.display_unit));
+            }
             if let Some(lo) = v.min {
                 a.num("min", lo);
             }

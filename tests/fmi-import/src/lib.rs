@@ -27,3 +27,20 @@ pub fn fmu_path(id: &str) -> Result<PathBuf, String> {
         ))
     }
 }
+
+/// Path of the packaged FMI 3.0 FMU `<workspace>/build/fmus/fmi3/<id>.fmu`, or an error that
+/// says how to build it.
+pub fn fmu3_path(id: &str) -> Result<PathBuf, String> {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = manifest.ancestors().nth(2).unwrap_or(manifest);
+    let path = root.join("build/fmus/fmi3").join(format!("{id}.fmu"));
+    if path.is_file() {
+        Ok(path)
+    } else {
+        Err(format!(
+            "{} is missing: run scripts/build_fmus.sh first (it packages build/fmus/fmi3/*.fmu \
+             beside the FMI 2.0 archives)",
+            path.display()
+        ))
+    }
+}
