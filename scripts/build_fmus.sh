@@ -95,6 +95,7 @@ fi
 
 mkdir -p "$out"
 fmu_files=()
+fmu3_files=()
 for entry in "${entries[@]}"; do
     id="${entry%% *}"
     crate="${entry#* }"
@@ -102,6 +103,7 @@ for entry in "${entries[@]}"; do
     fmu_files+=("$out/$id.fmu")
     # The FMI 3.0 archive of the same library (it exports the fmi2 and the fmi3 functions).
     "$fmu_tool" package "$id" --fmi 3 --lib "$lib_dir/lib${crate//-/_}.so" --out "$out/fmi3"
+    fmu3_files+=("$out/fmi3/$id.fmu")
 done
 
 if [ "$mode" = native ]; then
@@ -111,6 +113,20 @@ fi
 py="$venv/bin/python"
 if [ -x "$py" ]; then
     "$py" "$root/scripts/doc_plots.py" "${fmu_files[@]}"
+    # The FMI 3.0 archives get the same plot (the same binary and model), copied from the FMI
+    # 2.0 archive with doc_plots' own deterministic member insertion.
+    "$py" - "${fmu_files[@]}" <<'PY'
+import sys, zipfile
+from pathlib import Path
+sys.path.insert(0, str(Path("scripts").resolve()))
+import doc_plots
+for fmu2 in map(Path, sys.argv[1:]):
+    with zipfile.ZipFile(fmu2) as z:
+        if doc_plots.MEMBER not in z.namelist():
+            continue
+        png = z.read(doc_plots.MEMBER)
+    doc_plots.add_member(fmu2.parent / "fmi3" / fmu2.name, png)
+PY
 else
     echo "warning: $py not found: documentation/reference_run.png was NOT added to the FMUs" \
         "(their documentation/index.html shows a missing image); run scripts/setup.sh, then" \

@@ -6,7 +6,8 @@
 //!   ranges, units, display units, enumeration types, dependencies; the GUID matches the table).
 //! - [`render`]: writes a complete, schema-valid `modelDescription.xml` for a Co-Simulation-only
 //!   FMU from a checked description. It refuses an invalid one.
-//! - [`render3`]: the same for FMI 3.0 (Co-Simulation and Model Exchange).
+//! - [`render3`]: the same for FMI 3.0 (Co-Simulation and Model Exchange);
+//!   [`render_terminals`]: its `terminalsAndIcons.xml` (seat port, actuator port).
 //! - [`documentation`]: writes the self-contained `documentation/index.html`.
 //! - [`package`]: assembles the `.fmu` zip archive (model description, shared library,
 //!   documentation).
@@ -24,11 +25,13 @@ pub mod check;
 mod doc;
 pub mod fmus;
 pub mod package;
+pub mod terminals;
 mod xml;
 mod xml3;
 
 pub use check::check;
 pub use doc::documentation;
+pub use terminals::render_terminals;
 pub use xml::{format_f64, render};
 pub use xml3::render3;
 

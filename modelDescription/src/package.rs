@@ -285,7 +285,8 @@ pub const PLATFORM3: &str = "x86_64-linux";
 /// Writes the FMI 3.0 archive `<out_dir>/<modelIdentifier>.fmu` and returns its path: the FMI
 /// 3.0 modelDescription.xml ([`crate::render3`]), the same shared library as the FMI 2.0
 /// archive (it exports the fmi2 and the fmi3 functions) as
-/// `binaries/x86_64-linux/<modelIdentifier>.so`, and the documentation. Same stamping and
+/// `binaries/x86_64-linux/<modelIdentifier>.so`, the documentation, and
+/// `terminalsAndIcons/terminalsAndIcons.xml` when the FMU has a port ([`crate::terminals`]). Same stamping and
 /// atomic write as [`write_fmu_with`].
 pub fn write_fmu3(
     desc: &Description,
@@ -310,6 +311,14 @@ pub fn write_fmu3(
         (format!("binaries/{PLATFORM3}/{id}.so"), so, 0o755),
         ("documentation/index.html".into(), html.into_bytes(), 0o644),
     ];
+    let mut entries = entries;
+    if let Some(terminals) = crate::render_terminals(desc) {
+        entries.push((
+            "terminalsAndIcons/terminalsAndIcons.xml".into(),
+            terminals.into_bytes(),
+            0o644,
+        ));
+    }
     write_archive(entries, id, out_dir, unix_time)
 }
 

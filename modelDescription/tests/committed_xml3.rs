@@ -66,3 +66,25 @@ fn fmi3_xml_keeps_the_fmi2_value_references_and_token() {
         }
     }
 }
+
+#[test]
+fn terminals_follow_the_ports() {
+    use seatvib_model_description::{render_terminals, terminals::ports_of};
+    for id in fmus::IDS {
+        let (desc, _) = fmus::lookup(id).unwrap();
+        let role = fmus::FMUS.iter().find(|f| f.id == *id).unwrap().role;
+        let names: Vec<&str> = ports_of(&desc).iter().map(|p| p.name).collect();
+        let expected: &[&str] = match role {
+            "plant" => &["seat", "actuator"],
+            "controller" => &["actuator"],
+            _ => &["seat"],
+        };
+        assert_eq!(names, expected, "{id}");
+        let xml = render_terminals(&desc).unwrap();
+        for p in ports_of(&desc) {
+            for m in p.members {
+                assert!(xml.contains(&format!("variableName=\"{m}\" memberName=\"{m}\"")));
+            }
+        }
+    }
+}

@@ -374,3 +374,37 @@ def test_front_opens_fmi3(interface):
             assert np.array_equal(i3.states(), i2.states())
             assert np.array_equal(i3.derivatives(), i2.derivatives())
             assert i3.completed_integrator_step() is False
+
+
+def test_terminals_declare_the_seat_and_actuator_ports():
+    """terminalsAndIcons.xml is valid against the FMI 3.0 schema, and a port's members are
+    outputs on one side and inputs on the other (vehicle -> plant seat motion, plant -> vehicle
+    loads, controller -> plant actuator loads)."""
+    import zipfile
+    from pathlib import Path
+
+    import fmpy
+    from lxml import etree
+
+    schema = etree.XMLSchema(file=str(Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3TerminalsAndIcons.xsd"))
+    ports = {}
+    for model_id in IDS:
+        with zipfile.ZipFile(fmi3_path(model_id)) as z:
+            doc = etree.fromstring(z.read("terminalsAndIcons/terminalsAndIcons.xml"))
+        schema.assertValid(doc)
+        md = read_model_description(str(fmi3_path(model_id)))
+        causality = {v.name: v.causality for v in md.modelVariables}
+        for terminal in doc.iter("Terminal"):
+            members = {m.get("memberName"): causality[m.get("variableName")]
+                       for m in terminal.iter("TerminalMemberVariable")}
+            assert terminal.get("matchingRule") == "bus"
+            ports.setdefault(terminal.get("name"), {})[model_id] = members
+    assert set(ports["seat"]) == {"SeatedBody5DOF", "QuarterCarSeat", "HalfCarSeat"}
+    assert set(ports["actuator"]) == {"SeatedBody5DOF", "PolePlacementController"}
+    flip = {"input": "output", "output": "input"}
+    for vehicle in ("QuarterCarSeat", "HalfCarSeat"):
+        plant, veh = ports["seat"]["SeatedBody5DOF"], ports["seat"][vehicle]
+        assert set(plant) == set(veh)
+        assert all(veh[m] == flip[plant[m]] for m in plant), (vehicle, plant, veh)
+    plant, ctrl = ports["actuator"]["SeatedBody5DOF"], ports["actuator"]["PolePlacementController"]
+    assert all(ctrl[m] == "output" and plant[m] == "input" for m in plant)
