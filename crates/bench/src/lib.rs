@@ -21,6 +21,7 @@
 #![warn(missing_docs)]
 
 pub mod fmu;
+pub mod fmu3;
 pub mod master;
 pub mod mem;
 pub mod rk4;

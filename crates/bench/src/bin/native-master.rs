@@ -1,7 +1,7 @@
 //! `native-master`: times the packaged FMUs through their C API as a native master calls them.
 //!
 //! Usage: `native-master [--runs N] [--fmu-dir DIR] [--native-dir DIR] [--quick]
-//! [--only SECTION]` (sections `single loop vehicles variable rk4 scale portable`). Prints progress to stderr and
+//! [--only SECTION]` (sections `single loop vehicles variable rk4 scale portable fmi3`). Prints progress to stderr and
 //! one `ROW\tname\tmedian\tmin\tmax\tunit\ttarget\tmet` line per result to stdout (gathered
 //! into one table by `scripts/bench.sh`). Every number is the median and min-max over `N`
 //! timed runs (default 7) after one warm-up run.
@@ -14,13 +14,16 @@
 //! the RK4 peer against the exact zero-order hold, and (`portable`, when `--native-dir` holds
 //! archives: `scripts/build_fmus.sh --native` writes build/fmus-native) the doStep time of every
 //! FMU of `--fmu-dir` (the shipped glibc 2.17 build) beside the same FMU built natively, the
-//! runs of the two interleaved, and their ratio (target: shipped within 5 % of native).
+//! runs of the two interleaved, and their ratio (target: shipped within 5 % of native), and
+//! (`fmi3`, when `--fmu-dir`/fmi3 holds the FMI 3.0 archives) fmi3DoStep beside fmi2DoStep of
+//! every FMU, interleaved, and their ratio (target: within 5 %).
 
 use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::Instant;
 
 use seatvib_bench::fmu::{Fmu, FmuError};
+use seatvib_bench::fmu3::Fmu3Slave;
 use seatvib_bench::master::{
     time_runs, ClosedLoop, Single, SingleTable, VehicleLoop, CONTROLLER, PLANT, VEHICLES,
 };
@@ -485,6 +488,63 @@ fn run(cfg: &Config) -> Result<(), FmuError> {
     }
     if cfg.runs_section("scale") {
         scale(cfg, &plant)?;
+    }
+    if cfg.runs_section("fmi3") {
+        fmi3_vs_fmi2(cfg)?;
+    }
+    Ok(())
+}
+
+/// Section `fmi3`: fmi3DoStep (FMI 3.0 archive) beside fmi2DoStep (FMI 2.0 archive) of every
+/// FMU, the same library behind both, runs interleaved as in `portable`.
+fn fmi3_vs_fmi2(cfg: &Config) -> Result<(), FmuError> {
+    let mut ids = vec![PLANT, CONTROLLER];
+    ids.extend(VEHICLES);
+    for id in ids {
+        if !cfg.fmu_dir.join("fmi3").join(format!("{id}.fmu")).is_file() {
+            println!(
+                "NOTE	{id}: no FMI 3.0 archive in {}/fmi3: fmi3DoStep not measured",
+                cfg.fmu_dir.display()
+            );
+            continue;
+        }
+        let fmu2 = Fmu::load_from(&cfg.fmu_dir, id)?;
+        let mut two = Single::new(&fmu2, H)?;
+        let mut three = Fmu3Slave::start(&cfg.fmu_dir, id, H)?;
+        two.do_step()?;
+        three.do_step()?;
+        let steps = cfg.steps(200_000);
+        let (mut s3, mut s2, mut ratio) = (Vec::new(), Vec::new(), Vec::new());
+        for round in 0..cfg.runs {
+            let (t3, t2) = if round % 2 == 0 {
+                let t3 = time_runs(1, steps, |_| three.do_step())?.median;
+                (t3, time_runs(1, steps, |_| two.do_step())?.median)
+            } else {
+                let t2 = time_runs(1, steps, |_| two.do_step())?.median;
+                (time_runs(1, steps, |_| three.do_step())?.median, t2)
+            };
+            s3.push(t3);
+            s2.push(t2);
+            ratio.push(100.0 * t3 / t2);
+        }
+        emit(Row::new(
+            format!("{id}: fmi3DoStep"),
+            Summary::of(&s3),
+            "ns",
+            Target::None,
+        ));
+        emit(Row::new(
+            format!("{id}: fmi2DoStep (same runs, interleaved)"),
+            Summary::of(&s2),
+            "ns",
+            Target::None,
+        ));
+        emit(Row::new(
+            format!("{id}: fmi3DoStep / fmi2DoStep time"),
+            Summary::of(&ratio),
+            "%",
+            Target::AtMost(105.0),
+        ));
     }
     Ok(())
 }
