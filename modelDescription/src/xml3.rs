@@ -17,7 +17,7 @@
 
 use std::fmt::Write as _;
 
-use seatvib_fmi2::fmi3::{Fmi3Extras, EVENT_INDICATORS_NAME, TIME_NAME};
+use seatvib_fmi2::fmi3::{Fmi3Array, Fmi3Extras, EVENT_INDICATORS_NAME, TIME_NAME};
 use seatvib_fmi2::{Causality, Description, VarType, Variable};
 
 use crate::check::{
@@ -124,6 +124,13 @@ pub fn render3(desc: &Description, generation_date_and_time: &str) -> Result<Str
 
     x.push_str("  <ModelVariables>\n");
     for (vr, v) in desc.variables.iter().enumerate() {
+        if let Some(a) = extras.array_of(vr) {
+            // An array replaces its scalar elements, where its first element was.
+            if vr == a.first {
+                render_array(desc, a, &float_types, &mut x);
+            }
+            continue;
+        }
         // A state derivative names its state by value reference.
         let derivative_of = desc
             .derivatives
@@ -280,6 +287,59 @@ fn render_variable(
     let _ = writeln!(x, "    <{tag}{}/>", a.0);
 }
 
+/// An array variable ([`Fmi3Array`]): the attributes its elements share, their start values
+/// as a list, and its `<Dimension>`s.
+fn render_array(
+    desc: &Description,
+    a: &Fmi3Array,
+    float_types: &[(&'static str, Option<&'static str>)],
+    x: &mut String,
+) {
+    let elements = &desc.variables[a.first..a.first + a.len()];
+    let v = &elements[0];
+    let dims: Vec<String> = a.dims.iter().map(usize::to_string).collect();
+    let description = format!(
+        "{}-element array of the FMI 2.0 scalars {}..{}; {}: {}",
+        dims.join("x"),
+        elements[0].name,
+        elements[elements.len() - 1].name,
+        elements[0].name,
+        v.description
+    );
+    let mut attrs = Attrs::new();
+    attrs
+        .add("name", &a.name)
+        .add("valueReference", &a.vr.to_string())
+        .add("description", &description)
+        .add("causality", causality_str(v.causality))
+        .add("variability", variability_str(v.variability));
+    if let Some(i) = effective_initial(v) {
+        attrs.add("initial", initial_str(i));
+    }
+    if let Some(unit) = v.unit {
+        debug_assert!(float_types.contains(&(unit, v.display_unit)));
+        attrs.add("declaredType", &float_type_name(Some(unit), v.display_unit));
+    }
+    if let Some(lo) = v.min {
+        attrs.num("min", lo);
+    }
+    if let Some(hi) = v.max {
+        attrs.num("max", hi);
+    }
+    if has_start(v) {
+        let starts: Vec<String> = elements
+            .iter()
+            .filter_map(|e| crate::format_f64(e.start))
+            .collect();
+        attrs.add("start", &starts.join(" "));
+    }
+    let _ = writeln!(x, "    <Float64{}>", attrs.0);
+    for d in &a.dims {
+        let _ = writeln!(x, "      <Dimension start=\"{d}\"/>");
+    }
+    x.push_str("    </Float64>\n");
+}
+
 /// Writes `dependencies` / `dependenciesKind` as value references.
 fn dependency_attrs(a: &mut Attrs, deps: &[usize]) {
     let refs: Vec<String> = deps.iter().map(usize::to_string).collect();
@@ -287,6 +347,30 @@ fn dependency_attrs(a: &mut Attrs, deps: &[usize]) {
     if !deps.is_empty() {
         a.add("dependenciesKind", &vec!["dependent"; deps.len()].join(" "));
     }
+}
+
+/// The FMI 3.0 value reference of table variable `vr`: its array's, or its own.
+fn ref3(extras: &Fmi3Extras, vr: usize) -> usize {
+    extras.array_of(vr).map_or(vr, |a| a.vr as usize)
+}
+
+/// Unknowns `(table vr, dependencies)` as FMI 3.0 value references: the elements of an array
+/// become one unknown with the union of their dependencies.
+fn grouped(extras: &Fmi3Extras, unknowns: Vec<(usize, Vec<usize>)>) -> Vec<(usize, Vec<usize>)> {
+    let mut out: Vec<(usize, Vec<usize>)> = Vec::new();
+    for (vr, deps) in unknowns {
+        let r = ref3(extras, vr);
+        let mut deps: Vec<usize> = deps.into_iter().map(|d| ref3(extras, d)).collect();
+        match out.iter_mut().find(|(u, _)| *u == r) {
+            Some((_, existing)) => existing.append(&mut deps),
+            None => out.push((r, deps)),
+        }
+    }
+    for (_, deps) in &mut out {
+        deps.sort_unstable();
+        deps.dedup();
+    }
+    out
 }
 
 fn render_structure(desc: &Description, extras: &Fmi3Extras, x: &mut String) {
@@ -307,30 +391,43 @@ fn render_structure(desc: &Description, extras: &Fmi3Extras, x: &mut String) {
         .filter(|&i| vars[i].causality == Causality::Parameter)
         .collect();
     x.push_str("  <ModelStructure>\n");
-    for &i in &outputs {
-        let mut a = Attrs::new();
-        a.add("valueReference", &i.to_string());
-        dependency_attrs(&mut a, &continuous_dependencies(desc, i));
-        let _ = writeln!(x, "    <Output{}/>", a.0);
-    }
-    for &i in &desc.derivatives {
-        let mut a = Attrs::new();
-        a.add("valueReference", &i.to_string());
-        dependency_attrs(&mut a, &continuous_dependencies(desc, i));
-        let _ = writeln!(x, "    <ContinuousStateDerivative{}/>", a.0);
-    }
-    for &i in &initial {
-        let mut deps: Vec<usize> = params
-            .iter()
-            .copied()
-            .chain(vars[i].depends_on.iter().copied())
-            .collect();
-        deps.sort_unstable();
-        deps.dedup();
-        let mut a = Attrs::new();
-        a.add("valueReference", &i.to_string());
-        dependency_attrs(&mut a, &deps);
-        let _ = writeln!(x, "    <InitialUnknown{}/>", a.0);
+    let sections = [
+        (
+            "Output",
+            outputs
+                .iter()
+                .map(|&i| (i, continuous_dependencies(desc, i)))
+                .collect::<Vec<_>>(),
+        ),
+        (
+            "ContinuousStateDerivative",
+            desc.derivatives
+                .iter()
+                .map(|&i| (i, continuous_dependencies(desc, i)))
+                .collect(),
+        ),
+        (
+            "InitialUnknown",
+            initial
+                .iter()
+                .map(|&i| {
+                    let deps = params
+                        .iter()
+                        .copied()
+                        .chain(vars[i].depends_on.iter().copied())
+                        .collect();
+                    (i, deps)
+                })
+                .collect(),
+        ),
+    ];
+    for (tag, unknowns) in sections {
+        for (vr, deps) in grouped(extras, unknowns) {
+            let mut a = Attrs::new();
+            a.add("valueReference", &vr.to_string());
+            dependency_attrs(&mut a, &deps);
+            let _ = writeln!(x, "    <{tag}{}/>", a.0);
+        }
     }
     if let Some((vr, _)) = extras.event_indicators {
         // No `dependencies`: the indicators may depend on every known.

@@ -34,14 +34,19 @@ fn fmi3_xml_keeps_the_fmi2_value_references_and_token() {
         let (desc, _) = fmus::lookup(id).unwrap();
         let xml = render_committed3(&desc).unwrap();
         assert!(xml.contains(&format!("instantiationToken=\"{}\"", desc.guid)));
+        let extras = Fmi3Extras::of(&desc);
         for (vr, v) in desc.variables.iter().enumerate() {
-            let needle = format!(
-                "name=\"{}\" valueReference=\"{vr}\"",
-                v.name.replace('"', "&quot;")
-            );
+            // A scalar keeps its FMI 2.0 value reference; an array element is read through
+            // its array.
+            let needle = match extras.array_of(vr) {
+                Some(a) => format!("name=\"{}\" valueReference=\"{}\"", a.name, a.vr),
+                None => format!(
+                    "name=\"{}\" valueReference=\"{vr}\"",
+                    v.name.replace('"', "&quot;")
+                ),
+            };
             assert!(xml.contains(&needle), "{id}: {needle} missing");
         }
-        let extras = Fmi3Extras::of(&desc);
         assert!(xml.contains(&format!("name=\"time\" valueReference=\"{}\"", extras.time)));
         assert_eq!(
             xml.matches("<EventIndicator ").count(),
@@ -87,4 +92,29 @@ fn terminals_follow_the_ports() {
             }
         }
     }
+}
+
+#[test]
+fn the_controller_poles_are_arrays() {
+    let (desc, _) = fmus::lookup("PolePlacementController").unwrap();
+    let extras = Fmi3Extras::of(&desc);
+    let names: Vec<(&str, Vec<usize>)> = extras
+        .arrays
+        .iter()
+        .map(|a| (a.name.as_str(), a.dims.clone()))
+        .collect();
+    assert_eq!(
+        names,
+        [
+            ("pole_re", vec![10]),
+            ("pole_im", vec![10]),
+            ("cl_pole_re", vec![10]),
+            ("cl_pole_im", vec![10])
+        ]
+    );
+    // K has a unit per column (N/m, N.s/m, N.m/rad, ...): it stays scalars.
+    assert!(desc.variables.iter().any(|v| v.name == "K[1,1]"));
+    let xml = render_committed3(&desc).unwrap();
+    assert!(xml.contains("name=\"K[1,1]\" valueReference=\""));
+    assert!(!xml.contains("name=\"pole_re[1]\""));
 }

@@ -51,8 +51,13 @@ def test_validate_fmu_is_clean():
         assert md.instantiationToken == md2.guid
         vr2 = {v.name: v.valueReference for v in md2.modelVariables}
         vr3 = {v.name: v.valueReference for v in md.modelVariables}
-        assert {n: vr3[n] for n in vr2} == vr2
-        assert set(vr3) - set(vr2) <= {"time", "event_indicators"}
+        arrays = {v.name for v in md.modelVariables if v.dimensions} - {"event_indicators"}
+        # scalars keep their FMI 2.0 value references; array elements name[i] are read through
+        # the FMI 3.0 array `name`
+        scalars = {n for n in vr2 if n.split("[")[0] not in arrays}
+        assert {n: vr3[n] for n in scalars} == {n: vr2[n] for n in scalars}
+        extra = {"time", "event_indicators"} if model_id == "PolePlacementController" else {"time"}
+        assert set(vr3) - set(vr2) == extra | arrays
         committed = (REPO / "modelDescription" / "fmi3" / f"{model_id}.xml").read_text(encoding="utf-8")
         assert 'hasEventMode="false"' in committed and 'canReturnEarlyAfterIntermediateUpdate="false"' in committed
 
@@ -408,3 +413,39 @@ def test_terminals_declare_the_seat_and_actuator_ports():
         assert all(veh[m] == flip[plant[m]] for m in plant), (vehicle, plant, veh)
     plant, ctrl = ports["actuator"]["SeatedBody5DOF"], ports["actuator"]["PolePlacementController"]
     assert all(ctrl[m] == "output" and plant[m] == "input" for m in plant)
+
+
+def test_pole_arrays_read_and_write_the_fmi2_scalars():
+    """The FMI 3.0 arrays pole_re, cl_pole_re, ... hold the FMI 2.0 scalars pole_re[1..10], ...:
+    read through one fmi3GetFloat64, written all or nothing through one fmi3SetFloat64."""
+    model_id = "PolePlacementController"
+    md3 = read_model_description(str(fmi3_path(model_id)))
+    md2 = read_model_description(str(require_fmu(model_id)))
+    arrays = {v.name: v for v in md3.modelVariables if v.dimensions and v.name != "event_indicators"}
+    assert set(arrays) == {"pole_re", "pole_im", "cl_pole_re", "cl_pole_im"}
+    log = Log()
+    s = slave(model_id, log)
+    s.enterInitializationMode(startTime=0.0)
+    pole_re = arrays["pole_re"]
+    start = [float(x) for x in str(pole_re.start).split()]
+    assert len(start) == 10
+    new = [x * 1.1 for x in start]
+    s.setFloat64([pole_re.valueReference], new)
+    assert s.getFloat64([pole_re.valueReference], nValues=10) == new
+    bad = list(new)
+    bad[3] = float("nan")
+    refused(lambda: s.setFloat64([pole_re.valueReference], bad), log, "pole_re[4]", "must be finite")
+    assert s.getFloat64([pole_re.valueReference], nValues=10) == new  # nothing was set
+    s.exitInitializationMode()
+    # the achieved poles: the array equals its scalars read one by one
+    vr2 = {v.name: v.valueReference for v in md2.modelVariables}
+    for name in ("cl_pole_re", "cl_pole_im"):
+        whole = s.getFloat64([arrays[name].valueReference], nValues=10)
+        assert len(whole) == 10 and any(x != 0 for x in whole) or name == "cl_pole_im"
+        lib = s._functions
+        for k in range(10):
+            one = (ctypes.c_double * 1)()
+            assert lib["fmi3GetFloat64"](s.component, (ctypes.c_uint32 * 1)(vr2[f"{name}[{k + 1}]"]), 1, one, 1) == 0
+            assert one[0] == whole[k]
+    s.terminate()
+    s.freeInstance()

@@ -249,6 +249,8 @@ pub struct Table<M: Model> {
     state_index: Vec<Option<usize>>,
     /// Per value reference: the index of the state whose derivative it is, if any.
     derivative_index: Vec<Option<usize>>,
+    /// The FMI 3.0-only value references (`time`, `event_indicators`, arrays).
+    pub(crate) fmi3: crate::fmi3::Fmi3Extras,
 }
 
 impl<M: Model> Table<M> {
@@ -274,6 +276,7 @@ impl<M: Model> Table<M> {
         let state_index = index_of(&description.states);
         let derivative_index = index_of(&description.derivatives);
         Table {
+            fmi3: crate::fmi3::Fmi3Extras::of(&description),
             n_states: description.states.len(),
             n_event_indicators: description.capabilities.event_indicators,
             state_index,

@@ -256,12 +256,9 @@ pub unsafe fn get_float64<M: Model>(
                 };
                 return inst.get(f, Kind::Real, vrs, out);
             }
-            let extras = super::Fmi3Extras::new(n_table, inst.table.n_event_indicators);
-            let size = |v: u32| match extras.event_indicators {
-                Some((ei, n)) if v == ei => n,
-                _ => 1,
-            };
-            let needed: usize = vrs.iter().map(|&v| size(v)).sum();
+            let table = inst.table.clone();
+            let extras = &table.fmi3;
+            let needed: usize = vrs.iter().map(|&v| extras.size(v)).sum();
             if n_values != needed {
                 return inst.log.error(&format!(
                     "{f}: nValues is {n_values}, the {nvr} value references hold {needed} values"
@@ -272,13 +269,24 @@ pub unsafe fn get_float64<M: Model>(
             };
             let mut at = 0;
             for &v in vrs {
-                let n = size(v);
+                let n = extras.size(v);
                 let slot = &mut out[at..at + n];
                 let status = if v == extras.time {
                     slot[0] = inst.time();
                     Status::Ok
                 } else if extras.event_indicators.is_some_and(|(ei, _)| ei == v) {
                     inst.get_event_indicators(slot)
+                } else if let Some(a) = extras.array(v) {
+                    // The elements, one scalar get each (they are consecutive in the table).
+                    let mut status = Status::Ok;
+                    for (k, x) in slot.iter_mut().enumerate() {
+                        let element = (a.first + k) as u32;
+                        status = inst.get(f, Kind::Real, &[element], std::slice::from_mut(x));
+                        if status != Status::Ok {
+                            break;
+                        }
+                    }
+                    status
                 } else {
                     inst.get(f, Kind::Real, &[v], slot)
                 };
@@ -306,18 +314,34 @@ pub unsafe fn set_float64<M: Model>(
     let f = "fmi3SetFloat64";
     unsafe {
         with_instance::<M>(c, f, Function::Set, |inst| {
-            if let Err(status) = check_n_values(inst, f, nvr, n_values) {
-                return status;
-            }
             let Some(vrs) = slice(vr, nvr) else {
                 return null_argument(inst, f, "valueReferences");
             };
-            let Some(values) = slice(values, nvr) else {
+            let n_table = inst.table.vars.len();
+            if vrs.iter().all(|&v| (v as usize) < n_table) {
+                if let Err(status) = check_n_values(inst, f, nvr, n_values) {
+                    return status;
+                }
+                let Some(values) = slice(values, nvr) else {
+                    return null_argument(inst, f, "values");
+                };
+                return inst.set(f, Kind::Real, vrs, values);
+            }
+            // FMI 3.0-only value references: arrays expand to their elements (then all or
+            // nothing, as for scalars); `time` and `event_indicators` are not settable.
+            let table = inst.table.clone();
+            let extras = &table.fmi3;
+            let needed: usize = vrs.iter().map(|&v| extras.size(v)).sum();
+            if n_values != needed {
+                return inst.log.error(&format!(
+                    "{f}: nValues is {n_values}, the {nvr} value references hold {needed} values"
+                ));
+            }
+            let Some(values) = slice(values, n_values) else {
                 return null_argument(inst, f, "values");
             };
-            let n_table = inst.table.vars.len();
-            if let Some(&v) = vrs.iter().find(|&&v| v as usize >= n_table) {
-                let extras = super::Fmi3Extras::new(n_table, inst.table.n_event_indicators);
+            let mut elements = Vec::with_capacity(n_values);
+            for &v in vrs {
                 if v == extras.time || extras.event_indicators.is_some_and(|(ei, _)| ei == v) {
                     let name = if v == extras.time {
                         super::TIME_NAME
@@ -329,8 +353,12 @@ pub unsafe fn set_float64<M: Model>(
                          FMU; nothing was set"
                     ));
                 }
+                match extras.array(v) {
+                    Some(a) => elements.extend((a.first..a.first + a.len()).map(|e| e as u32)),
+                    None => elements.push(v),
+                }
             }
-            inst.set(f, Kind::Real, vrs, values)
+            inst.set(f, Kind::Real, &elements, values)
         })
     }
 }
