@@ -8,6 +8,7 @@
 #    definitely-lost block fails (valgrind exit code 99). The fuzzer's own oracle failures are
 #    printed but judged by the fuzz step, not here.
 # 2. A full fmpy closed-loop run of plant + controller (tests/reliability/valgrind_fmpy.sh).
+# 3. fmpy over the four FMI 3.0 archives, CS and ME (tests/reliability/valgrind_fmi3.sh).
 # Logs: build/valgrind/. Needs build/fmus (scripts/build_fmus.sh) and .venv (scripts/setup.sh).
 set -uo pipefail
 
@@ -46,6 +47,10 @@ esac
 
 echo "==> valgrind: fmpy closed loop"
 if ! timeout 300 bash tests/reliability/valgrind_fmpy.sh; then
+    failed=1
+fi
+echo "==> valgrind: fmpy over the FMI 3.0 archives (CS and ME)"
+if ! timeout 300 bash tests/reliability/valgrind_fmi3.sh; then
     failed=1
 fi
 if [ "$failed" -eq 0 ]; then
