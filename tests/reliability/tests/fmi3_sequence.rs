@@ -372,12 +372,10 @@ fn run_sequence(fmu: &Fmu, rng: &mut Rng, calls: usize, failures: &mut Vec<Strin
                         1 if hi.is_finite() => hi * 2.0 + 1.0,
                         _ => (1e-3 * rng.unit()).clamp(lo, hi),
                     };
-                    let allowed_state = match (me, st) {
-                        (_, Instantiated | Init) => true,
-                        (false, Step) => true,
-                        (true, Event | Ct) => true,
-                        _ => false,
-                    };
+                    let allowed_state = matches!(
+                        (me, st),
+                        (_, Instantiated | Init) | (false, Step) | (true, Event | Ct)
+                    );
                     let e = if allowed_state && v.is_finite() && v <= hi && v >= lo {
                         Expect::Ok(st)
                     } else {
