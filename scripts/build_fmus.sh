@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Builds the seatvib FMUs and packages them as FMI 2.0 Co-Simulation archives.
+# Builds the seatvib FMUs and packages them as FMI 2.0 and FMI 3.0 (CS + ME) archives.
 #
-#   scripts/build_fmus.sh            -> build/fmus/<ModelIdentifier>.fmu, one per FMU (shipped)
-#   scripts/build_fmus.sh --native   -> build/fmus-native/<ModelIdentifier>.fmu (comparison only)
+#   scripts/build_fmus.sh            -> build/fmus/<ModelIdentifier>.fmu (FMI 2.0) and
+#                                       build/fmus/fmi3/<ModelIdentifier>.fmu (FMI 3.0), shipped
+#   scripts/build_fmus.sh --native   -> build/fmus-native/[fmi3/]<ModelIdentifier>.fmu (comparison only)
+#
+# Both archives of an FMU hold the same shared library (one build, one ELF check): it exports
+# the fmi2* and the fmi3* functions.
 #
 # Also the test-only FMU tests/power-bond-vehicle (not shipped, not in fmus.txt) into
 # build/test-fmus/PowerBondVehicle.fmu (build/test-fmus-native/ with --native), packaged by its
@@ -98,11 +102,15 @@ fi
 
 mkdir -p "$out"
 fmu_files=()
+fmu3_files=()
 for entry in "${entries[@]}"; do
     id="${entry%% *}"
     crate="${entry#* }"
     "$fmu_tool" package "$id" --lib "$lib_dir/lib${crate//-/_}.so" --out "$out"
     fmu_files+=("$out/$id.fmu")
+    # The FMI 3.0 archive of the same library (it exports the fmi2 and the fmi3 functions).
+    "$fmu_tool" package "$id" --fmi 3 --lib "$lib_dir/lib${crate//-/_}.so" --out "$out/fmi3"
+    fmu3_files+=("$out/fmi3/$id.fmu")
 done
 
 # The test-only vehicle: the same build (portable or native), packaged by its example.
@@ -125,6 +133,20 @@ fi
 py="$venv/bin/python"
 if [ -x "$py" ]; then
     "$py" "$root/scripts/doc_plots.py" "${fmu_files[@]}"
+    # The FMI 3.0 archives get the same plot (the same binary and model), copied from the FMI
+    # 2.0 archive with doc_plots' own deterministic member insertion.
+    "$py" - "${fmu_files[@]}" <<'PY'
+import sys, zipfile
+from pathlib import Path
+sys.path.insert(0, str(Path("scripts").resolve()))
+import doc_plots
+for fmu2 in map(Path, sys.argv[1:]):
+    with zipfile.ZipFile(fmu2) as z:
+        if doc_plots.MEMBER not in z.namelist():
+            continue
+        png = z.read(doc_plots.MEMBER)
+    doc_plots.add_member(fmu2.parent / "fmi3" / fmu2.name, png)
+PY
 else
     echo "warning: $py not found: documentation/reference_run.png was NOT added to the FMUs" \
         "(their documentation/index.html shows a missing image); run scripts/setup.sh, then" \

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The release bundle: dist/seatvib-<version>/ with the four shipped .fmu (glibc 2.17 Linux
-# binaries, reproducible archives), each with its OSP-IS <ID>_OspModelDescription.xml next to it
-# (as build/fmus has it), the .ssp files of the coupled systems (python -m seatvib.ssp), their
-# OspSystemStructure.xml (python -m seatvib.osp: osp/<vehicle>/OspSystemStructure.xml, the FMU
-# sources ../../<ID>.fmu), a short user README (scripts/release/README.md) and SHA256SUMS.
+# The release bundle: dist/seatvib-<version>/ with the four shipped .fmu (FMI 2.0; glibc 2.17
+# Linux binaries, reproducible archives), each with its OSP-IS <ID>_OspModelDescription.xml next to it
+# (as build/fmus has it), their FMI 3.0 archives in fmi3/ (the same binaries), the .ssp files of the
+# coupled systems (python -m seatvib.ssp), their OspSystemStructure.xml (python -m seatvib.osp:
+# osp/<vehicle>/OspSystemStructure.xml, the FMU sources ../../<ID>.fmu), a short user README
+# (scripts/release/README.md) and SHA256SUMS.
 #
 #   bash scripts/release.sh          -> dist/seatvib-<version>/ (dist/ is git-ignored)
 #
@@ -24,13 +25,14 @@ out="$ROOT/dist/seatvib-$version"
 
 bash scripts/setup.sh
 bash scripts/build_fmus.sh
-cargo run --quiet -p seatvib-elf-check --bin fmu-elf-check -- build/fmus
+cargo run --quiet -p seatvib-elf-check --bin fmu-elf-check -- build/fmus build/fmus/fmi3
 
 rm -rf "$out"
-mkdir -p "$out/ssp"
+mkdir -p "$out/ssp" "$out/fmi3"
 mapfile -t ids < <(awk '!/^#/ && NF { print $1 }' modelDescription/fmus.txt)
 for id in "${ids[@]}"; do
     cp "build/fmus/$id.fmu" "build/fmus/${id}_OspModelDescription.xml" "$out/"
+    cp "build/fmus/fmi3/$id.fmu" "$out/fmi3/"
 done
 .venv/bin/python -m seatvib.ssp --fmu-dir build/fmus --out "$out/ssp"
 # written against the bundle's own FMUs, so the relative sources point into the bundle

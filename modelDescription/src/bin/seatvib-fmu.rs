@@ -1,14 +1,18 @@
-//! `seatvib-fmu`: renders and packages the workspace's FMI 2.0 Co-Simulation FMUs.
+//! `seatvib-fmu`: renders and packages the workspace's FMUs (FMI 2.0 and FMI 3.0, Co-Simulation and
+//! Model Exchange) and their OSP model descriptions.
 //!
 //! ```text
-//! seatvib-fmu xml <ID>                                 print modelDescription.xml (committed form)
+//! seatvib-fmu xml <ID> [--fmi 3]                       print modelDescription.xml (committed form)
 //! seatvib-fmu osp-xml <ID>                             print <ID>_OspModelDescription.xml (OSP-IS)
-//! seatvib-fmu update-xml                               rewrite modelDescription/<ID>.xml and
+//! seatvib-fmu update-xml                               rewrite modelDescription/<ID>.xml,
+//!                                                      modelDescription/fmi3/<ID>.xml and
 //!                                                      modelDescription/<ID>_OspModelDescription.xml
 //!                                                      for every FMU
 //! seatvib-fmu package <ID> --lib <lib.so> --out <dir> [--add-binary <platform>=<path>]...
 //!                                                      write <dir>/<ID>.fmu and, next to it,
 //!                                                      <dir>/<ID>_OspModelDescription.xml
+//! seatvib-fmu package <ID> --fmi 3 --lib <lib.so> --out <dir>
+//!                                                      write the FMI 3.0 archive <dir>/<ID>.fmu
 //! seatvib-fmu list [--crates]                          print the model identifiers
 //!                                                      (with --crates: `<ID> <cargo package>`)
 //! ```
@@ -23,12 +27,15 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use seatvib_model_description::{fmus, package, render_committed, render_osp_committed};
+use seatvib_model_description::{
+    fmus, package, render_committed, render_committed3, render_osp_committed,
+};
 
 const USAGE: &str = "usage:
-  seatvib-fmu xml <ID>
+  seatvib-fmu xml <ID> [--fmi 3]
   seatvib-fmu osp-xml <ID>
   seatvib-fmu update-xml
+  seatvib-fmu package <ID> --fmi 3 --lib <path to lib<crate>.so> --out <dir>
   seatvib-fmu package <ID> --lib <path to lib<crate>.so> --out <dir> [--add-binary <platform>=<path>]...
       (platform: win64, win32 or darwin64; repeatable)
   seatvib-fmu list [--crates]";
@@ -88,15 +95,38 @@ fn run(args: &[String]) -> Result<(), String> {
             print!("{}", osp_xml(&desc)?);
             Ok(())
         }
+        ["xml", id, "--fmi", "3"] => {
+            let (desc, _) = lookup(id)?;
+            print!("{}", render_committed3(&desc)?);
+            Ok(())
+        }
         ["update-xml"] => {
+            std::fs::create_dir_all(committed_dir().join("fmi3"))
+                .map_err(|e| format!("cannot create modelDescription/fmi3: {e}"))?;
             for id in fmus::IDS {
                 let (desc, _) = lookup(id)?;
                 let xml = render_committed(&desc)?;
                 update_file(&committed_dir().join(format!("{id}.xml")), &xml)?;
+                let xml3 = render_committed3(&desc)?;
+                update_file(
+                    &committed_dir().join("fmi3").join(format!("{id}.xml")),
+                    &xml3,
+                )?;
                 let osp = osp_xml(&desc)?;
                 let name = format!("{id}_OspModelDescription.xml");
                 update_file(&committed_dir().join(name), &osp)?;
             }
+            Ok(())
+        }
+        ["package", id, "--fmi", "3", rest @ ..] => {
+            let (desc, extra) = lookup(id)?;
+            let (lib, out, added) = package_options(rest)?;
+            if !added.is_empty() {
+                return Err("--add-binary is for the FMI 2.0 archive only".into());
+            }
+            let time = package::packaging_time()?;
+            let path = package::write_fmu3(&desc, &extra, &lib, &out, time)?;
+            println!("{}", path.display());
             Ok(())
         }
         ["package", id, rest @ ..] => {
