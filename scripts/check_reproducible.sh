@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproducible packaging check: the .fmu files of build/fmus (scripts/build_fmus.sh from this
+# Reproducible packaging check: the .fmu files of build/fmus and build/fmus/fmi3 (scripts/build_fmus.sh from this
 # checkout) are rebuilt from a copy of the checkout at another path, with its own cargo target
 # folder, and must be byte-identical; and no path of this machine (the checkout, the copy, the
 # cargo home, the home folder) may appear in a shipped binary.
@@ -46,9 +46,10 @@ start=$(date +%s)
 echo "check_reproducible: second build took $(( $(date +%s) - start )) s"
 
 failed=0
-for id in "${ids[@]}"; do
-    a="$shipped/$id.fmu"
-    b="$copy/build/fmus/$id.fmu"
+for rel in "${ids[@]}" "${ids[@]/#/fmi3/}"; do  # the FMI 2.0 archives and the FMI 3.0 ones
+    id="$rel"
+    a="$shipped/$rel.fmu"
+    b="$copy/build/fmus/$rel.fmu"
     if cmp -s "$a" "$b"; then
         echo "  $id.fmu identical  sha256 $(sha256sum "$a" | cut -c1-16)...  $(stat -c %s "$a") bytes"
     else
@@ -78,7 +79,7 @@ from pathlib import Path
 shipped, *paths = sys.argv[1:]
 needles = sorted({p.encode() for p in paths if p and p != "/"}, key=len, reverse=True)
 bad = 0
-for fmu in sorted(Path(shipped).glob("*.fmu")):
+for fmu in sorted(Path(shipped).glob("*.fmu")) + sorted(Path(shipped).glob("fmi3/*.fmu")):
     with zipfile.ZipFile(fmu) as z:
         for n in z.namelist():
             if not n.startswith("binaries/"):

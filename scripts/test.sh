@@ -66,7 +66,7 @@ run_step rustfmt cargo fmt --all -- --check
 run_step clippy cargo clippy --workspace --all-targets -- -D warnings
 run_step build-fmus bash scripts/build_fmus.sh
 run_step build-native bash scripts/build_fmus.sh --native
-run_step elf-check cargo run --quiet -p seatvib-elf-check --bin fmu-elf-check -- build/fmus
+run_step elf-check cargo run --quiet -p seatvib-elf-check --bin fmu-elf-check -- build/fmus build/fmus/fmi3
 run_step cargo-test cargo test --workspace --no-fail-fast
 # Reliability (issue 7): the call-sequence fuzzer over every shipped FMU of build/fmus (bounded:
 # ~40 s per FMU), a bounded run with hostile handles (other FMUs' component and FMU-state

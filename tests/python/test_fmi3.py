@@ -422,7 +422,11 @@ def test_pole_arrays_read_and_write_the_fmi2_scalars():
     md3 = read_model_description(str(fmi3_path(model_id)))
     md2 = read_model_description(str(require_fmu(model_id)))
     arrays = {v.name: v for v in md3.modelVariables if v.dimensions and v.name != "event_indicators"}
-    assert set(arrays) == {"pole_re", "pole_im", "cl_pole_re", "cl_pole_im"}
+    # the observer's poles (issue 15) are uniform runs too: 19-element arrays
+    assert set(arrays) == {"pole_re", "pole_im", "cl_pole_re", "cl_pole_im", "obs_pole_re", "obs_pole_im"}
+    sizes = {n: [int(d.start) for d in v.dimensions if d.start is not None] for n, v in arrays.items()}
+    assert sizes == {"pole_re": [10], "pole_im": [10], "cl_pole_re": [10], "cl_pole_im": [10],
+                     "obs_pole_re": [19], "obs_pole_im": [19]}, sizes
     log = Log()
     s = slave(model_id, log)
     s.enterInitializationMode(startTime=0.0)
