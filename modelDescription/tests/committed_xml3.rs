@@ -109,7 +109,10 @@ fn the_controller_poles_are_arrays() {
             ("pole_re", vec![10]),
             ("pole_im", vec![10]),
             ("cl_pole_re", vec![10]),
-            ("cl_pole_im", vec![10])
+            ("cl_pole_im", vec![10]),
+            // the observer's poles (feedback = observer, issue 15)
+            ("obs_pole_re", vec![19]),
+            ("obs_pole_im", vec![19]),
         ]
     );
     // K has a unit per column (N/m, N.s/m, N.m/rad, ...): it stays scalars.
