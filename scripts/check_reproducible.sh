@@ -94,7 +94,7 @@ sys.exit(bad)
 PY
 
 if [ "$failed" -eq 0 ]; then
-    echo "check_reproducible: ok (${#ids[@]} FMUs byte-identical from another path and target dir)"
+    echo "check_reproducible: ok (${#ids[@]} FMI 2.0 and ${#ids[@]} FMI 3.0 archives byte-identical from another path and target dir)"
 else
     echo "check_reproducible: FAILED"
 fi
