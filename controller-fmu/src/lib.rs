@@ -9,7 +9,7 @@
 mod observer;
 
 use observer::{Observer, ObserverVars};
-use seatvib_control::{design, rule_poles, ControlLaw, Placement, PoleSpec};
+use seatvib_control::{design, optimised_design, rule_poles, ControlLaw, Placement, PoleSpec};
 use seatvib_fmi2::{
     Capabilities, DefaultExperiment, EnumType, Known, Model, ModelInfo, TableBuilder, Unknown,
     VarType, Variability, Variable as Var,
@@ -27,6 +27,11 @@ static POLE_MODE: EnumType = EnumType {
             "wn_i = pole_scale |lambda_i|, damping pole_damping (CONTROLLER.md section 3)",
         ),
         ("explicit", "the ten poles pole_re[i] + j pole_im[i]"),
+        (
+            "optimised",
+            "a fixed gain minimising the B6 comfort under B7's actuator limits, designed on \
+             the default occupant (scripts/optimise_design.py); its poles are reported",
+        ),
     ],
 };
 
@@ -480,12 +485,17 @@ impl Model for Controller {
         } else {
             Placement::Robust
         };
-        let designed = design(&model, &poles, placement).map_err(|e| match poles {
-            PoleSpec::Explicit(_) => {
-                format!("explicit poles (pole i = pole_re[i] + j pole_im[i]): {e}")
-            }
-            PoleSpec::Rule { .. } => format!("design (pole_scale, pole_damping): {e}"),
-        })?;
+        let designed = if values[v.pole_mode] == 3.0 {
+            // pole_mode = optimised: a fixed gain, `placement` and the poles do not apply
+            optimised_design(&model).map_err(|e| e.to_string())?
+        } else {
+            design(&model, &poles, placement).map_err(|e| match poles {
+                PoleSpec::Explicit(_) => {
+                    format!("explicit poles (pole i = pole_re[i] + j pole_im[i]): {e}")
+                }
+                PoleSpec::Rule { .. } => format!("design (pole_scale, pole_damping): {e}"),
+            })?
+        };
         for (k, g) in values[v.gain..v.gain + 30].iter_mut().enumerate() {
             *g = designed.gain[(k / 10, k % 10)];
         }

@@ -16,6 +16,10 @@
 //! - [`design`]: either placement, then verification that eig(A - Bu K) equals the requested
 //!   poles to a relative 1e-9; a [`Design`] is never returned unverified.
 //!
+//! - [`optimised_design`]: `pole_mode = optimised`, a fixed gain designed offline for comfort
+//!   on bar B6 under the actuator limits of B7 (`scripts/optimise_design.py`), its poles
+//!   computed and reported.
+//!
 //! - [`solve_discrete_are`] / [`kalman_predictor`]: the discrete algebraic Riccati equation
 //!   (structure-preserving doubling) and the steady-state Kalman predictor gain.
 //! - [`design_observer`]: output feedback, a Kalman predictor on the design model at the step
@@ -40,6 +44,7 @@ mod law;
 mod linalg;
 mod modal;
 pub mod observer;
+mod optimised;
 mod robust;
 
 use std::fmt;
@@ -51,6 +56,7 @@ pub use dare::{kalman_predictor, lu_solve, solve_discrete_are, spectral_radius_b
 pub use law::ControlLaw;
 pub use modal::modal_placement;
 pub use observer::{design_observer, DiscreteObserver, NoiseLevels, Sensors};
+pub use optimised::{optimised_design, optimised_gain, OPTIMISED_GAIN};
 pub use robust::robust_placement;
 
 use linalg::{fmt_c, C64};

@@ -422,3 +422,35 @@ fn robust_from_other_starts() {
         assert!(rel_diff(&r.gain, &modal_placement(&m, &p).unwrap()) > 0.01);
     }
 }
+
+#[test]
+fn optimised_design_reports_the_poles_of_its_fixed_gain() {
+    let m = model();
+    let d = optimised_design(&m).expect("optimised design on the default occupant");
+    assert_eq!(d.gain, optimised_gain());
+    assert_eq!(d.requested, d.achieved);
+    // every reported pole is an eigenvalue of A - Bu K: det(A - Bu K - p I) vanishes, checked
+    // by the smallest singular value relative to the matrix norm
+    let acl = m.a - m.bu * d.gain;
+    for p in d.achieved {
+        assert!(p.re < 0.0, "unstable pole {p}");
+        let shifted =
+            acl.map(|x| Complex::new(x, 0.0)) - SMatrix::<Complex<f64>, 10, 10>::identity() * p;
+        let sv = shifted.singular_values();
+        assert!(
+            sv.min() <= 1e-9 * sv.max(),
+            "pole {p} is not an eigenvalue: {}",
+            sv.min() / sv.max()
+        );
+    }
+    // sorted by modulus, conjugates adjacent
+    for w in d.achieved.windows(2) {
+        assert!(w[0].norm() <= w[1].norm() * (1.0 + 1e-12));
+    }
+    // the same set as closed_loop_poles finds
+    let (_, err) = closed_loop_poles(&m, &d.gain, &d.requested).expect("poles");
+    assert!(err <= POLE_TOLERANCE, "{err}");
+    // not the default rule's design
+    let default = design(&m, &PoleSpec::DEFAULT, Placement::Modal).expect("default");
+    assert!((default.gain - d.gain).norm() > 0.1 * default.gain.norm());
+}
