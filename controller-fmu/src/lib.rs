@@ -594,7 +594,10 @@ pub fn documentation_html() -> String {
      mass-weighted norm, to the damped open-loop mode shape. placement = robust uses the \
      best-conditioned eigenvectors instead (known to amplify cross-axis channels). The \
      achieved poles are verified to 1e-9 relative and reported as cl_pole_re/cl_pole_im; \
-     the gain as K[row,column].</p>\n\
+     the gain as K[row,column]. pole_mode = optimised instead applies a fixed gain chosen \
+     offline (scripts/optimise_design.py) for ISO 2631-1 comfort on a class-C road under the \
+     actuator limits, designed on the default occupant; its poles eig(A - Bu K) are \
+     reported, and an occupant on which it is unstable is refused.</p>\n\
      <h2>Limits</h2><p>Full-state feedback assumes all five relative displacements and \
      absolute velocities are measured, the viscera included; a real system needs an \
      observer (feedback = observer, below). Strokes of millimetres to centimetres are \
