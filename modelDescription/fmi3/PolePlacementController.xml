@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PolePlacementController" instantiationToken="{4f465c64-a92f-edc0-65f0-e27cc6dd3a30}" description="Multivariable pole-placement controller for the 5-DOF seated body: relative displacement and absolute velocity feedback from seat actuators (Fx, Fz, My), gain designed at initialisation by modal placement (CONTROLLER.md)." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PolePlacementController" instantiationToken="{94868822-3aa7-eaec-9d8c-2dc067d87798}" description="Multivariable pole-placement controller for the 5-DOF seated body: relative displacement and absolute velocity feedback from seat actuators (Fx, Fz, My), gain designed at initialisation by modal placement (CONTROLLER.md)." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="PolePlacementController" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="PolePlacementController" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -101,6 +101,7 @@
     <EnumerationType name="PoleMode">
       <Item name="rule" value="1" description="wn_i = pole_scale |lambda_i|, damping pole_damping (CONTROLLER.md section 3)"/>
       <Item name="explicit" value="2" description="the ten poles pole_re[i] + j pole_im[i]"/>
+      <Item name="optimised" value="3" description="a fixed gain minimising the B6 comfort under B7&apos;s actuator limits, designed on the default occupant (scripts/optimise_design.py); its poles are reported"/>
     </EnumerationType>
     <EnumerationType name="Placement">
       <Item name="modal" value="1" description="keep the body&apos;s damped mode shapes (CONTROLLER.md section 4; default)"/>

@@ -309,6 +309,45 @@ def test_b6_b7_observer_against_full_state_and_skyhook(road_runs):
             assert d["stroke_mm"] <= max(8.5, 1.1 * ref["stroke_mm"]), (loop, seed, d, ref)
 
 
+POLE_MODE_OPTIMISED = 3  # pole_mode item of the optimised gain (tests/python/test_optimised_design.py)
+
+
+@pytest.mark.timeout(300)
+def test_observer_with_the_optimised_gain_meets_b7_and_tracks_full_state(fmus):
+    """The observer feeding the optimised gain (pole_mode = optimised): B7 absolutely on seeds
+    0-4 (the bars the default gain's full-state loop itself misses on two seeds), and every B6
+    reduction within 10 % (relative) of the optimised gain with full-state feedback."""
+    i0 = int(round(SKIP / H))
+    optimised = {"pole_mode": POLE_MODE_OPTIMISED}
+    failures = []
+    for seed in SEEDS:
+        seat, _, seat_az = cosim.road_seat_motion(DURATION, H, seed=seed, fmus=fmus.plant_path.parent)
+        acc = np.zeros((len(seat), 3))
+        acc[:, 1] = seat_az
+        recs = {"open": cosim.run_plant(fmus.plant_path, seat, H),
+                "full": cosim.run_closed_loop(fmus.plant_path, fmus.ctrl_path, seat, H,
+                                              controller_params=optimised)}
+        with cosim.Slave(fmus.plant_path, "plant") as plant, cosim.Slave(fmus.ctrl_path, "c") as ctrl:
+            plant.start()
+            ctrl.start(observer_params(optimised))
+            recs["observer"] = run_observer_loop(plant, ctrl, seat, acc, H)
+        aw = _b6(recs, i0)
+        d = _b7(recs["observer"], i0)
+        print(f"seed {seed}: observer + optimised gain B7 " + ", ".join(f"{k} {v:.1f}" for k, v in d.items())
+              + "; B6 " + ", ".join(f"{key} {1 - aw['observer'][key] / aw['open'][key]:.1%} "
+                                    f"(full {1 - aw['full'][key] / aw['open'][key]:.1%})"
+                                    for key, _, _ in B6_CHANNELS))
+        if not (d["Fz_peak"] <= 750 and d["Fz_rms"] <= 260 and d["Fx_peak"] <= 20
+                and d["My_peak"] <= 10 and d["stroke_mm"] <= 8.5):
+            failures.append(f"seed {seed}: B7 {d}")
+        for key, _, _ in B6_CHANNELS:
+            r_full = 1 - aw["full"][key] / aw["open"][key]
+            r_obs = 1 - aw["observer"][key] / aw["open"][key]
+            if abs(r_obs - r_full) > B6_FULL_STATE_TOLERANCE * r_full:
+                failures.append(f"seed {seed} {key}: observer {r_obs:.1%} vs full state {r_full:.1%}")
+    assert not failures, failures
+
+
 @pytest.mark.timeout(120)
 def test_no_drift_over_600_s_with_noise_and_bias(fmus):
     """600 s at h = 1 ms with the seat at rest, 1 % noise (of the B6 signal levels: 2 N, 0.3 N,
