@@ -59,6 +59,7 @@ import numpy as np
 from . import cosim
 from .cosim import fmu_dir, plant_and_controller, vehicle_fmu
 from .interface import VEHICLES
+from .ssp import typed_value
 from .system import check_seat_port
 
 OSS_NS = "http://opensimulationplatform.com/MSMI/OSPSystemStructure"
@@ -211,19 +212,6 @@ def expand_system(path) -> list[Connection]:
 # ---- the system structure ----------------------------------------------------------------------
 
 
-def _initial_value(v, value) -> str:
-    if v.type == "Real":
-        return f'<Real value="{float(value)!r}"/>'
-    if v.type in ("Integer", "Enumeration"):
-        if float(value) != int(float(value)):
-            raise ValueError(f"{v.name} = {value}: not an integer")
-        return f'<Integer value="{int(float(value))}"/>'
-    if v.type == "Boolean":
-        on = value if isinstance(value, bool) else str(value).lower() in ("1", "true", "1.0")
-        return f'<Boolean value="{"true" if on else "false"}"/>'
-    return f"<String value={quoteattr(str(value))}/>"
-
-
 def system_structure(vehicle: Path, plant: Path, controller: Path, out_dir: Path,
                      params: dict | None = None, step: float = 1e-3) -> str:
     """The OspSystemStructure.xml text for the folder out_dir (the FMU sources are relative to
@@ -301,7 +289,7 @@ def generic_structure(fmus: dict[str, Path], connections, out_dir: Path, params:
             raise ValueError(f"component {comp}: {Path(f).name} has no variables {missing}")
         lines += [f"    <Simulator name={quoteattr(comp)} source={quoteattr(src)}>", "      <InitialValues>"]
         for p, value in values.items():
-            lines.append(f"        <InitialValue variable={quoteattr(p)}>{_initial_value(by_name[p], value)}"
+            lines.append(f"        <InitialValue variable={quoteattr(p)}>{typed_value(by_name[p], value, prefix='')}"
                          "</InitialValue>")
         lines += ["      </InitialValues>", "    </Simulator>"]
     lines.append("  </Simulators>")

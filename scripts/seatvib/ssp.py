@@ -107,17 +107,20 @@ def _type_element(v, units: set) -> str:
     raise ValueError(f"{v.name}: type {v.type} has no SSP connector type here")
 
 
-def _parameter_value(v, value) -> str:
+def typed_value(v, value, prefix: str = "ssv:") -> str:
+    """The value element of variable `v` (fmpy ModelVariable) set to `value`: ``<{prefix}Real
+    value=.../>``, Integer (Integers and Enumerations; refuses a non-integer), Boolean or String.
+    SSP's ssv elements and OSP's InitialValue elements (prefix "") have the same form."""
     if v.type == "Real":
-        return f'<ssv:Real value="{float(value)!r}"/>'
+        return f'<{prefix}Real value="{float(value)!r}"/>'
     if v.type in ("Integer", "Enumeration"):
         if float(value) != int(float(value)):
             raise ValueError(f"{v.name} = {value}: not an integer")
-        return f'<ssv:Integer value="{int(float(value))}"/>'
+        return f'<{prefix}Integer value="{int(float(value))}"/>'
     if v.type == "Boolean":
         on = value if isinstance(value, bool) else str(value).lower() in ("1", "true", "1.0")
-        return f'<ssv:Boolean value="{"true" if on else "false"}"/>'
-    return f"<ssv:String value={quoteattr(str(value))}/>"
+        return f'<{prefix}Boolean value="{"true" if on else "false"}"/>'
+    return f"<{prefix}String value={quoteattr(str(value))}/>"
 
 
 def _component(name: str, source: str, fmu, connectors: list[str], params: dict, units: set) -> str:
@@ -143,7 +146,7 @@ def _component(name: str, source: str, fmu, connectors: list[str], params: dict,
                   "              <ssv:Parameters>"]
         for p, value in params.items():
             lines.append(f"                <ssv:Parameter name={quoteattr(p)}>"
-                         f"{_parameter_value(by_name[p], value)}</ssv:Parameter>")
+                         f"{typed_value(by_name[p], value)}</ssv:Parameter>")
         lines += ["              </ssv:Parameters>", "            </ssv:ParameterSet>",
                   "          </ssd:ParameterValues>", "        </ssd:ParameterBinding>",
                   "      </ssd:ParameterBindings>"]

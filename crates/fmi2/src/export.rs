@@ -470,6 +470,71 @@ pub unsafe fn get_real<M: Model>(
     }
 }
 
+/// A C integer type of the integer-valued getters and setters (fmi2Integer and fmi2Boolean are
+/// `c_int`; FMI 3.0 has Int32, Int64 and a one-byte Boolean), converted to and from the layer's
+/// `f64` values.
+pub trait CInteger: Copy {
+    /// The value as stored (Booleans 0.0 / 1.0).
+    fn to_value(self, kind: Kind) -> f64;
+    /// The stored value as this C type.
+    fn from_value(value: f64) -> Self;
+}
+
+macro_rules! c_integer {
+    ($($t:ty),*) => {$(
+        impl CInteger for $t {
+            fn to_value(self, kind: Kind) -> f64 {
+                match kind {
+                    Kind::Boolean => f64::from(u8::from(self != 0)),
+                    // Int64 values beyond 2^53 are not exact in f64, but they are far outside
+                    // every enumeration's item range and are refused by the range check.
+                    _ => self as f64,
+                }
+            }
+            fn from_value(value: f64) -> Self {
+                value as $t
+            }
+        }
+    )*};
+}
+c_integer!(i32, i64, u8);
+
+/// The body of every integer-valued getter of both APIs (fmi2GetInteger/Boolean,
+/// fmi3GetInt32/Int64/Boolean): the values converted in stack chunks (no allocation).
+pub(crate) fn get_converted<M: Model, T: CInteger>(
+    inst: &mut Instance<M>,
+    f: &str,
+    kind: Kind,
+    vrs: &[fmi2ValueReference],
+    out: &mut [T],
+) -> Status {
+    let mut buffer = [0.0f64; 32];
+    for (vr_chunk, out_chunk) in vrs.chunks(32).zip(out.chunks_mut(32)) {
+        let buf = &mut buffer[..vr_chunk.len()];
+        let status = inst.get(f, kind, vr_chunk, buf);
+        if status != Status::Ok {
+            return status;
+        }
+        for (o, &v) in out_chunk.iter_mut().zip(buf.iter()) {
+            *o = T::from_value(v);
+        }
+    }
+    Status::Ok
+}
+
+/// The body of every integer-valued setter of both APIs: all or nothing (the instance checks
+/// every value before it stores one).
+pub(crate) fn set_converted<M: Model, T: CInteger>(
+    inst: &mut Instance<M>,
+    f: &str,
+    kind: Kind,
+    vrs: &[fmi2ValueReference],
+    values: &[T],
+) -> Status {
+    let converted: Vec<f64> = values.iter().map(|v| v.to_value(kind)).collect();
+    inst.set(f, kind, vrs, &converted)
+}
+
 /// Shared body of `fmi2GetInteger` and `fmi2GetBoolean` (values converted in stack chunks).
 unsafe fn get_int_like<M: Model>(
     c: fmi2Component,
@@ -487,18 +552,7 @@ unsafe fn get_int_like<M: Model>(
             let Some(out) = slice_mut(value, nvr) else {
                 return null_argument(inst, f, "value");
             };
-            let mut buffer = [0.0f64; 32];
-            for (vr_chunk, out_chunk) in vrs.chunks(32).zip(out.chunks_mut(32)) {
-                let buf = &mut buffer[..vr_chunk.len()];
-                let status = inst.get(f, kind, vr_chunk, buf);
-                if status != Status::Ok {
-                    return status;
-                }
-                for (o, &v) in out_chunk.iter_mut().zip(buf.iter()) {
-                    *o = v as c_int;
-                }
-            }
-            Status::Ok
+            get_converted(inst, f, kind, vrs, out)
         })
     }
 }
@@ -604,14 +658,7 @@ unsafe fn set_int_like<M: Model>(
             let Some(values) = slice(value, nvr) else {
                 return null_argument(inst, f, "value");
             };
-            let converted: Vec<f64> = values
-                .iter()
-                .map(|&v| match kind {
-                    Kind::Boolean => f64::from(u8::from(v != 0)),
-                    _ => f64::from(v),
-                })
-                .collect();
-            inst.set(f, kind, vrs, &converted)
+            set_converted(inst, f, kind, vrs, values)
         })
     }
 }

@@ -12,7 +12,8 @@ use std::ptr;
 
 use super::ffi::*;
 use crate::export::{
-    self as x2, c_str, interface_of, null_argument, slice, slice_mut, with_instance,
+    self as x2, c_str, get_converted, interface_of, null_argument, set_converted, slice, slice_mut,
+    with_instance, CInteger,
 };
 use crate::instance::{Instance, Kind, Logger, Status, TableSlot};
 use crate::machine::{Function, Interface};
@@ -363,34 +364,6 @@ pub unsafe fn set_float64<M: Model>(
     }
 }
 
-/// A C integer type the FMI 3.0 getters and setters of Int32, Int64 and Boolean variables
-/// convert to and from the layer's `f64` values.
-pub trait CInteger: Copy {
-    /// The value as stored (Booleans 0.0 / 1.0).
-    fn to_value(self, kind: Kind) -> f64;
-    /// The stored value as this C type.
-    fn from_value(value: f64) -> Self;
-}
-
-macro_rules! c_integer {
-    ($($t:ty),*) => {$(
-        impl CInteger for $t {
-            fn to_value(self, kind: Kind) -> f64 {
-                match kind {
-                    Kind::Boolean => f64::from(u8::from(self != 0)),
-                    // Int64 values beyond 2^53 are not exact in f64, but they are far outside
-                    // every enumeration's item range and are refused by the range check.
-                    _ => self as f64,
-                }
-            }
-            fn from_value(value: f64) -> Self {
-                value as $t
-            }
-        }
-    )*};
-}
-c_integer!(i32, i64, u8);
-
 /// `fmi3GetInt32` (Integer variables), `fmi3GetInt64` (Enumerations), `fmi3GetBoolean`:
 /// values converted in stack chunks (no allocation).
 ///
@@ -416,18 +389,7 @@ pub unsafe fn get_integers<M: Model, T: CInteger>(
             let Some(out) = slice_mut(values, nvr) else {
                 return null_argument(inst, f, "values");
             };
-            let mut buffer = [0.0f64; 32];
-            for (vr_chunk, out_chunk) in vrs.chunks(32).zip(out.chunks_mut(32)) {
-                let buf = &mut buffer[..vr_chunk.len()];
-                let status = inst.get(f, kind, vr_chunk, buf);
-                if status != Status::Ok {
-                    return status;
-                }
-                for (o, &v) in out_chunk.iter_mut().zip(buf.iter()) {
-                    *o = T::from_value(v);
-                }
-            }
-            Status::Ok
+            get_converted(inst, f, kind, vrs, out)
         })
     }
 }
@@ -456,8 +418,7 @@ pub unsafe fn set_integers<M: Model, T: CInteger>(
             let Some(values) = slice(values, nvr) else {
                 return null_argument(inst, f, "values");
             };
-            let converted: Vec<f64> = values.iter().map(|v| v.to_value(kind)).collect();
-            inst.set(f, kind, vrs, &converted)
+            set_converted(inst, f, kind, vrs, values)
         })
     }
 }
