@@ -74,6 +74,20 @@ impl Zoh {
         augmented
             .fixed_view_mut::<N_STATES, N_INPUTS>(0, N_STATES)
             .copy_from(&(b * h));
+        // Parameters near f64::MAX overflow a column sum, and the exponential's scaling loop
+        // would then not end: NaN matrices instead, like a non-finite h.
+        let finite = |m: &SMatrix<f64, N_AUGMENTED, N_AUGMENTED>| {
+            m.column_iter()
+                .all(|col| col.iter().map(|v| v.abs()).sum::<f64>().is_finite())
+        };
+        if !finite(&augmented) {
+            return Zoh {
+                h,
+                ad: Mat10::from_element(f64::NAN),
+                bd: Mat10x9::from_element(f64::NAN),
+                ramp: Mat10x3::from_element(f64::NAN),
+            };
+        }
         let exponential = augmented.exp();
         // [[A, Bp, 0], [0, 0, I], [0, 0, 0]] h: its exponential's top-right block is the
         // integral over [0, h] of exp(A s) Bp (h - s) ds.

@@ -26,6 +26,13 @@ pub struct HoldDiscretisation<const N: usize, const U: usize> {
     pub gamma1: SMatrix<f64, N, U>,
 }
 
+/// Whether every column of `m` has a finite absolute sum (the norm the matrix exponential
+/// scales by).
+pub fn one_norm_is_finite<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> bool {
+    m.column_iter()
+        .all(|col| col.iter().map(|v| v.abs()).sum::<f64>().is_finite())
+}
+
 impl<const N: usize, const U: usize> HoldDiscretisation<N, U> {
     /// The identity step (h = 0).
     pub fn identity() -> Self {
@@ -60,6 +67,16 @@ impl<const N: usize, const U: usize> HoldDiscretisation<N, U> {
         augmented
             .fixed_view_mut::<U, U>(N, N + U)
             .copy_from(&SMatrix::<f64, U, U>::identity());
+        // A column sum that overflows (parameters near f64::MAX) would make the exponential's
+        // scaling loop run without end: such a system gives NaN matrices, like a non-finite h.
+        if !one_norm_is_finite(&augmented) {
+            return HoldDiscretisation {
+                h,
+                phi: SMatrix::from_element(f64::NAN),
+                gamma0: SMatrix::from_element(f64::NAN),
+                gamma1: SMatrix::from_element(f64::NAN),
+            };
+        }
         let e = augmented.exp();
         HoldDiscretisation {
             h,
@@ -237,6 +254,18 @@ pub(crate) fn rk4<const N: usize, const U: usize>(
 mod tests {
     use super::*;
     use nalgebra::{Matrix2, Matrix2x1, Vector1, Vector2};
+
+    #[test]
+    fn an_overflowing_system_gives_nan_matrices_instead_of_hanging() {
+        // found by the fuzzer (a half-car seat offset of f64::MAX): the exponential's scaling
+        // loop did not end on an infinite norm
+        let a = SMatrix::<f64, 1, 1>::new(-1.0);
+        let b = SMatrix::<f64, 1, 1>::new(f64::MAX);
+        let d = HoldDiscretisation::<1, 1>::new::<3>(&a, &b, 10.0);
+        assert!(d.phi[0].is_nan() && d.gamma0[0].is_nan() && d.gamma1[0].is_nan());
+        assert!(one_norm_is_finite(&SMatrix::<f64, 2, 2>::from_element(1e300)));
+        assert!(!one_norm_is_finite(&SMatrix::<f64, 2, 2>::from_element(f64::MAX)));
+    }
 
     #[test]
     fn scalar_first_order_hold_matches_the_closed_form() {

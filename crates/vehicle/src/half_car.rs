@@ -29,7 +29,21 @@
 use nalgebra::{Matrix4, SMatrix, SVector, Vector4};
 
 use crate::discretise::{state_space_from_second_order, LinearSystem};
-use crate::params::{finite, inertia, non_negative, positive, ParamError, ParamKind, ParamSpec};
+use crate::params::{inertia, non_negative, positive, ParamError, ParamKind, ParamSpec};
+
+/// Refuses a seat-point offset from G that is not finite or beyond 10 m (fore-aft or
+/// vertically): a geometry far outside any vehicle makes the exact discretisation overflow.
+fn seat_offset(name: &'static str, value: f64) -> Result<f64, ParamError> {
+    if value.is_finite() && value.abs() <= 10.0 {
+        Ok(value)
+    } else {
+        Err(ParamError::new(
+            name,
+            value,
+            "must be finite and within 10 m of the body's centre of gravity",
+        ))
+    }
+}
 use crate::road::{Road, RoadParams};
 use crate::seat::{SeatLoads, SeatMotion};
 
@@ -236,8 +250,8 @@ impl HalfCarParams {
             rear_suspension_damping: non_negative("rear_suspension_damping", v[9])?,
             front_tyre_stiffness: positive("front_tyre_stiffness", v[10])?,
             rear_tyre_stiffness: positive("rear_tyre_stiffness", v[11])?,
-            seat_ahead_of_cg: finite("seat_ahead_of_cg", v[12])?,
-            seat_above_cg: finite("seat_above_cg", v[13])?,
+            seat_ahead_of_cg: seat_offset("seat_ahead_of_cg", v[12])?,
+            seat_above_cg: seat_offset("seat_above_cg", v[13])?,
         })
     }
 
@@ -705,6 +719,9 @@ mod tests {
             (7, -1.0, "front_suspension_damping"),
             (10, 0.0, "front_tyre_stiffness"),
             (12, f64::INFINITY, "seat_ahead_of_cg"),
+            // found by the fuzzer: f64::MAX made the discretisation's exponential hang
+            (12, f64::MAX, "seat_ahead_of_cg"),
+            (13, -11.0, "seat_above_cg"),
         ] {
             let mut v = good;
             v[index] = value;
