@@ -263,8 +263,12 @@ mod tests {
         let b = SMatrix::<f64, 1, 1>::new(f64::MAX);
         let d = HoldDiscretisation::<1, 1>::new::<3>(&a, &b, 10.0);
         assert!(d.phi[0].is_nan() && d.gamma0[0].is_nan() && d.gamma1[0].is_nan());
-        assert!(one_norm_is_finite(&SMatrix::<f64, 2, 2>::from_element(1e300)));
-        assert!(!one_norm_is_finite(&SMatrix::<f64, 2, 2>::from_element(f64::MAX)));
+        assert!(one_norm_is_finite(&SMatrix::<f64, 2, 2>::from_element(
+            1e300
+        )));
+        assert!(!one_norm_is_finite(&SMatrix::<f64, 2, 2>::from_element(
+            f64::MAX
+        )));
     }
 
     #[test]
