@@ -302,6 +302,34 @@ fn accepted_parameters_give_a_steppable_model() {
     }
 }
 
+/// Finding 8: a parameter near `f64::MAX` that initialization accepted (the half car's seat
+/// offset) made fmi2DoStep hang: the matrix exponential's scaling loop did not end on an
+/// infinite norm. Every huge parameter value is refused at initialization or gives a step
+/// that returns (OK with finite outputs, or an error).
+#[test]
+fn huge_parameters_never_hang_a_step() {
+    let _alone = seatvib_reliability::rss_exclusive();
+    for fmu in fmus() {
+        let h = fmu.md.default_step.unwrap_or(1e-3);
+        for p in fmu
+            .md
+            .vars
+            .iter()
+            .filter(|v| v.ty == Ty::Real && v.causality == Causality::Parameter)
+        {
+            for huge in [f64::MAX, -f64::MAX, 1e300] {
+                let mut inst = fmu.instantiate("p", 8).unwrap();
+                if inst.set_reals(&[p.vr], &[huge]).is_err() || inst.initialize(0.0).is_err() {
+                    continue; // refused: fine
+                }
+                // returns (the bug: it did not); an error is an acceptable answer
+                let _ = inst.step(0.0, h);
+            }
+        }
+        logger::clear();
+    }
+}
+
 /// fmusim 0.0.39 (Reference-FMUs) calls `fmi2FreeFMUstate(c, state)` with the state handle
 /// itself instead of a pointer to it; the layer read `*FMUstate` through the handle and
 /// crashed (SIGSEGV). Every function taking `fmi2FMUstate*` must recognise a live handle
