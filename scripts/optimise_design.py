@@ -38,7 +38,7 @@ import numpy as np
 import scipy.optimize
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "scripts"))
+sys.path.insert(0, str(ROOT / "python" / "src"))
 
 from seatvib.frequency import T_MAP, LinearModel  # noqa: E402
 from seatvib.iso2631 import weighting_magnitude  # noqa: E402

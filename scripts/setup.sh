@@ -49,7 +49,7 @@ else
     py=python3
 fi
 
-want="$(cat "$REQ" "$REQ_BUILD" "$ROOT/scripts/pyproject.toml" | sha256sum | cut -d' ' -f1)"
+want="$(cat "$REQ" "$REQ_BUILD" "$ROOT/pyproject.toml" | sha256sum | cut -d' ' -f1)"
 have="$(cat "$STAMP" 2>/dev/null || true)"
 if [ -x "$VENV/bin/python" ] && [ "$want" = "$have" ]; then
     log "venv up to date: $VENV"
@@ -65,8 +65,8 @@ log "installing $REQ into $VENV"
 log "installing $REQ_BUILD (zig, cargo-zigbuild) into $VENV"
 "$VENV/bin/python" -m pip install --disable-pip-version-check --no-input -q --require-hashes \
     --only-binary :all: -r "$REQ_BUILD"
-# The project's own Python front (scripts/seatvib, the `seatvib` command), editable.
-"$VENV/bin/python" -m pip install --disable-pip-version-check --no-input -q --no-deps --no-build-isolation -e "$ROOT/scripts"
+# The project's own Python front (python/src/seatvib, the `seatvib` command), editable.
+"$VENV/bin/python" -m pip install --disable-pip-version-check --no-input -q --no-deps --no-build-isolation -e "$ROOT"
 # libcosimpy ships a prebuilt libcosimc.so: check that it loads and runs here.
 "$VENV/bin/python" - <<'PY'
 import fmpy, numpy, scipy, pytest  # noqa: F401

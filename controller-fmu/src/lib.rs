@@ -4,13 +4,13 @@
 //! This crate is only the variable table and a thin [`Model`] implementation: the gain is
 //! designed at initialisation by `seatvib-control` from the controller's own copy of the plant
 //! parameters (set both FMUs alike, or differently to model a mismatch); each step evaluates
-//! u = -Kp (q - T ub) - Kv q' with per-axis saturation. The FMI API is `seatvib-fmi2`'s.
+//! u = -Kp (q - T ub) - Kv q' with per-axis saturation. The FMI API is `seatvib-fmi`'s.
 
 mod observer;
 
 use observer::{Observer, ObserverVars};
 use seatvib_control::{design, optimised_design, rule_poles, ControlLaw, Placement, PoleSpec};
-use seatvib_fmi2::{
+use seatvib_fmi::{
     Capabilities, DefaultExperiment, EnumType, Known, Model, ModelInfo, TableBuilder, Unknown,
     VarType, Variability, Variable as Var,
 };
@@ -255,9 +255,9 @@ impl Model for Controller {
         &self,
         _v: &ControllerVars,
         _values: &[f64],
-        interface: seatvib_fmi2::machine::Interface,
+        interface: seatvib_fmi::machine::Interface,
     ) -> Result<(), String> {
-        if self.observer.is_some() && interface == seatvib_fmi2::machine::Interface::ModelExchange {
+        if self.observer.is_some() && interface == seatvib_fmi::machine::Interface::ModelExchange {
             return Err(
                 "feedback = observer (2) is a discrete-time estimator advanced by \
                         fmi2DoStep, so it runs in Co-Simulation only; in Model Exchange use \
@@ -573,7 +573,7 @@ impl Model for Controller {
     }
 }
 
-seatvib_fmi2::export_fmu!(Controller);
+seatvib_fmi::export_fmu!(Controller);
 
 /// The OSP-IS variable groups (rendered to `<ID>_OspModelDescription.xml`).
 pub mod osp;

@@ -19,7 +19,7 @@ use std::sync::Arc;
 use nalgebra::{SVector, Vector3};
 use seatvib_control::observer::{EstVector, N_ESTIMATOR, N_MEASUREMENTS};
 use seatvib_control::{design_observer, ControlLaw, DiscreteObserver, NoiseLevels, Sensors};
-use seatvib_fmi2::{EnumType, TableBuilder, VarType, Variable as Var};
+use seatvib_fmi::{EnumType, TableBuilder, VarType, Variable as Var};
 use seatvib_model::{LinearModel, Vec10};
 
 /// The `feedback` parameter's type.

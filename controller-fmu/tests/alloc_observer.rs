@@ -4,7 +4,7 @@
 
 use controller_fmu::Controller;
 use seatvib_alloc_count::{allocations, CountingAllocator};
-use seatvib_fmi2::{describe_with_vars, Model};
+use seatvib_fmi::{describe_with_vars, Model};
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;

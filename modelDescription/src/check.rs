@@ -7,7 +7,7 @@
 
 use std::collections::{HashMap, HashSet};
 
-use seatvib_fmi2::{
+use seatvib_fmi::{
     units, Causality, Description, EnumType, Initial, VarType, Variability, Variable,
 };
 
@@ -18,7 +18,7 @@ pub fn check(desc: &Description) -> Result<(), String> {
     check_info(desc, &mut problems);
     check_enum_types(desc, &mut problems);
     check_variables(desc, &mut problems);
-    let expected = seatvib_fmi2::vars::guid(
+    let expected = seatvib_fmi::vars::guid(
         desc.info.model_identifier,
         desc.info.version,
         &desc.variables,
@@ -26,7 +26,7 @@ pub fn check(desc: &Description) -> Result<(), String> {
     if desc.guid != expected {
         problems.push(format!(
             "GUID {} does not match the variable table (expected {expected}): build the \
-             description with seatvib_fmi2::describe",
+             description with seatvib_fmi::describe",
             desc.guid
         ));
     }
@@ -351,7 +351,7 @@ fn check_units(v: &Variable, p: &mut impl FnMut(String)) {
         (None, Some(d)) => p(format!("display unit {d:?} without a unit")),
         (Some(u), d) => match units::unit(u) {
             None => p(format!(
-                "unit {u:?} is not defined in seatvib_fmi2::units::UNITS"
+                "unit {u:?} is not defined in seatvib_fmi::units::UNITS"
             )),
             Some(unit) => {
                 if let Some(d) = d {

@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use seatvib_fmi2::{units, Causality, Description, VarType, Variable};
+use seatvib_fmi::{units, Causality, Description, VarType, Variable};
 
 use crate::check::{causality_str, effective_initial, has_start, initial_str, variability_str};
 use crate::xml::{escape, format_f64};

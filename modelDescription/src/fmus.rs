@@ -5,7 +5,7 @@
 //! To add an FMU: add its line to `fmus.txt` and its crate as a dependency of this package (the
 //! crate exports `description()`, `documentation_html()` and `osp::VARIABLE_GROUPS`).
 
-use seatvib_fmi2::Description;
+use seatvib_fmi::Description;
 
 /// One shipped FMU.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

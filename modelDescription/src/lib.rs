@@ -20,9 +20,9 @@
 //! `package`).
 //!
 //! What it is not for: it never reads XML (masters and checkers do that), knows nothing of the
-//! C API or the model math (see `seatvib-fmi2` and the FMU crates).
+//! C API or the model math (see `seatvib-fmi` and the FMU crates).
 
-use seatvib_fmi2::Description;
+use seatvib_fmi::Description;
 
 pub mod check;
 mod doc;
@@ -46,7 +46,7 @@ pub const COMMITTED_DATE: &str = "2026-01-01T00:00:00Z";
 
 /// The log categories, as (name, description): the FMI layer's own list, so the XML declares
 /// exactly the categories the binary logs under.
-pub use seatvib_fmi2::LOG_CATEGORIES;
+pub use seatvib_fmi::LOG_CATEGORIES;
 
 /// `generationTool` attribute: `"seatvib <version>"`.
 pub fn generation_tool() -> String {

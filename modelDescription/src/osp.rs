@@ -30,7 +30,7 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 
-use seatvib_fmi2::{units, Causality, Description, VarType};
+use seatvib_fmi::{units, Causality, Description, VarType};
 
 use crate::xml::escape;
 
@@ -369,7 +369,7 @@ fn render_group(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use seatvib_fmi2::{DefaultExperiment, ModelInfo, Variable};
+    use seatvib_fmi::{DefaultExperiment, ModelInfo, Variable};
 
     fn toy() -> Description {
         let variables = vec![
@@ -396,7 +396,7 @@ mod tests {
                 },
                 enum_types: &[],
             },
-            capabilities: seatvib_fmi2::Capabilities::CO_SIMULATION,
+            capabilities: seatvib_fmi::Capabilities::CO_SIMULATION,
             states: vec![],
             derivatives: vec![],
             state_dependencies: vec![vec![]; variables.len()],

@@ -9,7 +9,7 @@
 
 use std::fmt::Write as _;
 
-use seatvib_fmi2::Description;
+use seatvib_fmi::Description;
 
 use crate::xml::{escape, Attrs};
 

@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use seatvib_fmi2::{units, Causality, Description, VarType, Variable};
+use seatvib_fmi::{units, Causality, Description, VarType, Variable};
 
 use crate::check::{
     causality_str, check, check_date_time, effective_initial, has_start, initial_str,
@@ -325,7 +325,7 @@ fn render_structure(desc: &Description, x: &mut String) {
         .filter(|&i| {
             is_initial_unknown(&vars[i])
                 || ((desc.states.contains(&i) || desc.derivatives.contains(&i))
-                    && vars[i].initial == Some(seatvib_fmi2::Initial::Calculated))
+                    && vars[i].initial == Some(seatvib_fmi::Initial::Calculated))
         })
         .collect();
     if outputs.is_empty() && initial.is_empty() {

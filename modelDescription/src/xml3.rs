@@ -5,7 +5,7 @@
 //! `<Enumeration>`) instead of `<ScalarVariable>`; `instantiationToken` (the FMI 2.0 GUID: the
 //! same table hash, so one binary checks both); `derivative` and the ModelStructure
 //! `dependencies` name value references, not indices; `<EnumerationType>`; the FMI 3.0-only
-//! variables of [`seatvib_fmi2::fmi3::Fmi3Extras`] (`time`, and `event_indicators` with
+//! variables of [`seatvib_fmi::fmi3::Fmi3Extras`] (`time`, and `event_indicators` with
 //! `<EventIndicator>` for a model with event indicators); the capability flags of FMI 3.0
 //! (`providesAdjointDerivatives`, `hasEventMode="false"`, no early return).
 //!
@@ -17,8 +17,8 @@
 
 use std::fmt::Write as _;
 
-use seatvib_fmi2::fmi3::{Fmi3Array, Fmi3Extras, EVENT_INDICATORS_NAME, TIME_NAME};
-use seatvib_fmi2::{Causality, Description, VarType, Variable};
+use seatvib_fmi::fmi3::{Fmi3Array, Fmi3Extras, EVENT_INDICATORS_NAME, TIME_NAME};
+use seatvib_fmi::{Causality, Description, VarType, Variable};
 
 use crate::check::{
     causality_str, check, check_date_time, effective_initial, has_start, initial_str,
@@ -384,7 +384,7 @@ fn render_structure(desc: &Description, extras: &Fmi3Extras, x: &mut String) {
         .filter(|&i| {
             is_initial_unknown(&vars[i])
                 || ((desc.states.contains(&i) || desc.derivatives.contains(&i))
-                    && vars[i].initial == Some(seatvib_fmi2::Initial::Calculated))
+                    && vars[i].initial == Some(seatvib_fmi::Initial::Calculated))
         })
         .collect();
     let params: Vec<usize> = (0..vars.len())

@@ -2,7 +2,7 @@
 //! produces from the FMU crates' variable tables (with [`COMMITTED_DATE`]), and they agree
 //! with the FMI 2.0 description of the same table where the two standards say the same.
 
-use seatvib_fmi2::fmi3::Fmi3Extras;
+use seatvib_fmi::fmi3::Fmi3Extras;
 use seatvib_model_description::{fmus, render_committed3, COMMITTED_DATE};
 
 #[test]

@@ -5,7 +5,7 @@
 use std::str::FromStr;
 
 use fmi_schema::fmi2::{Fmi2ModelDescription, ScalarVariableElement};
-use seatvib_fmi2::{
+use seatvib_fmi::{
     describe, Causality, DefaultExperiment, Description, EnumType, Initial, Model, ModelInfo,
     TableBuilder, VarType, Variability, Variable,
 };
@@ -131,7 +131,7 @@ fn xml() -> String {
 
 /// Rebuilds the GUID after a test edited the table (so only the intended rule fails).
 fn regen(mut d: Description) -> Description {
-    d.guid = seatvib_fmi2::vars::guid(d.info.model_identifier, d.info.version, &d.variables);
+    d.guid = seatvib_fmi::vars::guid(d.info.model_identifier, d.info.version, &d.variables);
     d
 }
 

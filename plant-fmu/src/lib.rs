@@ -2,12 +2,12 @@
 //! Co-Simulation FMU.
 //!
 //! This crate is only the variable table and a thin [`Model`] implementation over
-//! [`seatvib_model::PlantSimulator`]; the FMI API is `seatvib-fmi2`'s, the math is
+//! [`seatvib_model::PlantSimulator`]; the FMI API is `seatvib-fmi`'s, the math is
 //! `seatvib-model`'s. Built as a cdylib it is the FMU binary; as an rlib it gives the
 //! modelDescription writer the table ([`description`]) and the documentation prose
 //! ([`documentation_html`]).
 
-use seatvib_fmi2::{
+use seatvib_fmi::{
     Capabilities, DefaultExperiment, Known, Model, ModelInfo, TableBuilder, Unknown, VarType,
     Variable as Var,
 };
@@ -689,7 +689,7 @@ mod wide {
     }
 }
 
-seatvib_fmi2::export_fmu!(Plant);
+seatvib_fmi::export_fmu!(Plant);
 
 /// The OSP-IS variable groups (rendered to `<ID>_OspModelDescription.xml`).
 pub mod osp;
@@ -753,7 +753,7 @@ pub fn documentation_html() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use seatvib_fmi2::describe_with_vars;
+    use seatvib_fmi::describe_with_vars;
 
     fn start(seat_input: f64) -> (PlantVars, Vec<f64>, Plant) {
         let (description, vars) = describe_with_vars::<Plant>();

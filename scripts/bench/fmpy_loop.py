@@ -43,7 +43,7 @@ import fmpy
 from fmpy.fmi2 import FMU2Slave
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))  # seatvib, also when it is not installed
+sys.path.insert(0, str(ROOT / "python" / "src"))  # seatvib, also when it is not installed
 
 from seatvib.interface import (ACCELERATIONS, ACTUATORS, CONTROLLER_ID, HEAD, LOADS,  # noqa: E402
                                PLANT_ID, SEAT_INPUTS, STATES)

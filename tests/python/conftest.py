@@ -36,7 +36,7 @@ REPO = Path(__file__).resolve().parents[2]
 try:
     import seatvib  # noqa: F401
 except ImportError:  # not installed into the venv: use the source tree
-    sys.path.insert(0, str(REPO / "scripts"))
+    sys.path.insert(0, str(REPO / "python" / "src"))
     SEATVIB_INSTALLED = False
 else:
     SEATVIB_INSTALLED = True

@@ -163,7 +163,7 @@ def test_report_writes_a_self_contained_folder(tmp_path, plant_fmu, controller_f
 
 
 def test_cli_help_lists_the_commands():
-    env_path = str(REPO / "scripts")
+    env_path = str(REPO / "python" / "src")
     out = subprocess.run([sys.executable, "-c", f"import sys; sys.path.insert(0, {env_path!r}); "
                           "from seatvib.cli import main; main(['--help'])"],
                          capture_output=True, text=True, timeout=60)

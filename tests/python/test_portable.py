@@ -12,7 +12,7 @@ import pytest
 
 from conftest import REPO
 
-sys.path.insert(0, str(REPO / "scripts"))
+sys.path.insert(0, str(REPO / "python" / "src"))
 import doc_plots  # noqa: E402
 from seatvib.interface import FMU_IDS  # noqa: E402
 

@@ -61,7 +61,7 @@ def test_serial_metrics_are_sane(serial, samples):
 @pytest.mark.timeout(240)
 def test_local_cluster_equals_serial(fmus, samples, serial, monkeypatch):
     if not SEATVIB_INSTALLED:  # the source tree: the workers get it on PYTHONPATH
-        monkeypatch.setenv("PYTHONPATH", os.pathsep.join([str(REPO / "scripts"), os.environ.get("PYTHONPATH", "")]))
+        monkeypatch.setenv("PYTHONPATH", os.pathsep.join([str(REPO / "python" / "src"), os.environ.get("PYTHONPATH", "")]))
     cluster = sweep.local_cluster(2, 1)
     try:
         from dask.distributed import Client

@@ -3,7 +3,7 @@
 //! It does what a C master does and nothing more: unzips the archive to a temporary directory,
 //! reads the GUID, the model identifier and the scalar variables from `modelDescription.xml`,
 //! `dlopen`s `binaries/linux64/<modelIdentifier>.so` and calls the FMI functions through the
-//! C function types declared here (independent of `seatvib-fmi2`, as an importer would be).
+//! C function types declared here (independent of `seatvib-fmi`, as an importer would be).
 //! The hot calls ([`Instance::set_real`], [`Instance::get_real`], [`Instance::do_step`]) are
 //! one indirect call each plus a status check.
 

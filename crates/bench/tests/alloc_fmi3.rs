@@ -11,8 +11,8 @@ use std::ptr;
 
 use common::{allocations, vrs_with, CountingAllocator};
 use plant_fmu::fmi3_exports as fmu;
-use seatvib_fmi2::fmi3::ffi::{fmi3Instance, FMI3_OK};
-use seatvib_fmi2::Causality;
+use seatvib_fmi::fmi3::ffi::{fmi3Instance, FMI3_OK};
+use seatvib_fmi::Causality;
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;

@@ -7,7 +7,7 @@
 mod common;
 
 use common::{allocations, vrs_of, vrs_with, CountingAllocator, Driver};
-use seatvib_fmi2::Causality;
+use seatvib_fmi::Causality;
 
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;

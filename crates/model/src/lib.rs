@@ -10,7 +10,7 @@
 //! velocities ([`SeatInput`]), and the occupant's supported mass and static seat loads
 //! ([`Params::seated_mass`], [`Params::static_seat_loads`]).
 //!
-//! Not for: anything FMI (no FFI, no `unsafe`, see `seatvib-fmi2`), controller design (see
+//! Not for: anything FMI (no FFI, no `unsafe`, see `seatvib-fmi`), controller design (see
 //! `seatvib-control`), the nonlinear model, excitation sources or ISO 2631 evaluation.
 //! Plain Rust over fixed-size nalgebra matrices: nothing in the step path allocates.
 

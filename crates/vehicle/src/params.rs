@@ -25,7 +25,7 @@ pub struct ParamSpec {
     pub name: &'static str,
     /// Default value in SI units (enumerations: item number from 1).
     pub default: f64,
-    /// SI unit name as in `seatvib_fmi2::units`, `None` for dimensionless or non-Real.
+    /// SI unit name as in `seatvib_fmi::units`, `None` for dimensionless or non-Real.
     pub unit: Option<&'static str>,
     /// The value type.
     pub kind: ParamKind,

@@ -51,12 +51,12 @@ fn main() -> ExitCode {
     }
 }
 
-fn lookup(id: &str) -> Result<(seatvib_fmi2::Description, String), String> {
+fn lookup(id: &str) -> Result<(seatvib_fmi::Description, String), String> {
     fmus::lookup(id).ok_or_else(|| format!("unknown FMU {id:?}; known: {}", fmus::IDS.join(", ")))
 }
 
 /// The OSP-IS model description of an FMU (its variable groups, checked against its table).
-fn osp_xml(desc: &seatvib_fmi2::Description) -> Result<String, String> {
+fn osp_xml(desc: &seatvib_fmi::Description) -> Result<String, String> {
     let id = desc.info.model_identifier;
     let groups = fmus::osp_groups(id).ok_or_else(|| format!("{id}: no OSP-IS variable groups"))?;
     render_osp_committed(desc, groups)

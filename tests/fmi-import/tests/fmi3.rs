@@ -30,8 +30,8 @@ fn real_outputs(id: &str) -> Vec<u32> {
         .iter()
         .enumerate()
         .filter(|(_, v)| {
-            v.causality == seatvib_fmi2::Causality::Output
-                && v.var_type == seatvib_fmi2::VarType::Real
+            v.causality == seatvib_fmi::Causality::Output
+                && v.var_type == seatvib_fmi::VarType::Real
         })
         .map(|(vr, _)| vr as u32)
         .collect()
@@ -43,8 +43,8 @@ fn first_input(id: &str) -> Option<(u32, f64)> {
     desc.variables
         .iter()
         .position(|v| {
-            v.causality == seatvib_fmi2::Causality::Input
-                && v.var_type == seatvib_fmi2::VarType::Real
+            v.causality == seatvib_fmi::Causality::Input
+                && v.var_type == seatvib_fmi::VarType::Real
         })
         .map(|vr| {
             let amplitude = match desc.variables[vr].unit {
@@ -77,7 +77,7 @@ fn description_as_the_importer_reads_it() {
             md.model_structure.outputs().count(),
             desc.variables
                 .iter()
-                .filter(|v| v.causality == seatvib_fmi2::Causality::Output)
+                .filter(|v| v.causality == seatvib_fmi::Causality::Output)
                 .count()
         );
         assert_eq!(

@@ -15,7 +15,7 @@
 //! last step size); Co-Simulation only.
 
 use nalgebra::{SMatrix, SVector};
-use seatvib_fmi2::{DefaultExperiment, Model, ModelInfo, TableBuilder, Variable as Var};
+use seatvib_fmi::{DefaultExperiment, Model, ModelInfo, TableBuilder, Variable as Var};
 
 /// States x = [z_c, z_w, v_c, v_w]: chassis and wheel displacement and velocity (down +).
 type State = SVector<f64, 4>;
@@ -282,7 +282,7 @@ impl Model for PowerBondVehicle {
     }
 }
 
-seatvib_fmi2::export_fmu!(PowerBondVehicle);
+seatvib_fmi::export_fmu!(PowerBondVehicle);
 
 /// The OSP-IS variable groups (rendered to `PowerBondVehicle_OspModelDescription.xml`).
 pub mod osp;
@@ -304,7 +304,7 @@ pub fn documentation_html() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use seatvib_fmi2::describe_with_vars;
+    use seatvib_fmi::describe_with_vars;
 
     /// A constant force F: the static deflection F (1/k_s + 1/k_t); the outputs are the
     /// chassis velocity and acceleration.

@@ -3,7 +3,7 @@
 //! port.
 //!
 //! This crate is only the variable table and a thin [`Model`] implementation over
-//! [`seatvib_vehicle::HalfCarSimulator`]; the FMI API is `seatvib-fmi2`'s, the math and the
+//! [`seatvib_vehicle::HalfCarSimulator`]; the FMI API is `seatvib-fmi`'s, the math and the
 //! road are `seatvib-vehicle`'s. Built as a cdylib it is the FMU binary; as an rlib it gives
 //! the modelDescription writer the table ([`description`]) and the documentation prose
 //! ([`documentation_html`]).
@@ -13,7 +13,7 @@
 //! (absolute seat accelerations, feeding through from the loads), inputs `seat_Fx seat_Fz
 //! seat_My` (the plant's seat-load outputs), all acting at the seat point on the body.
 
-use seatvib_fmi2::{
+use seatvib_fmi::{
     Capabilities, DefaultExperiment, EnumType, Known, Model, ModelInfo, TableBuilder, Unknown,
     VarType, Variable as Var,
 };
@@ -614,7 +614,7 @@ impl Model for HalfCarSeat {
     }
 }
 
-seatvib_fmi2::export_fmu!(HalfCarSeat);
+seatvib_fmi::export_fmu!(HalfCarSeat);
 
 /// The OSP-IS variable groups (rendered to `<ID>_OspModelDescription.xml`).
 pub mod osp;
@@ -682,7 +682,7 @@ pub fn documentation_html() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use seatvib_fmi2::{describe_with_vars, Causality};
+    use seatvib_fmi::{describe_with_vars, Causality};
 
     fn start_values() -> (HalfCarVars, Vec<f64>) {
         let (description, vars) = describe_with_vars::<HalfCarSeat>();

@@ -2,7 +2,7 @@
 //! road, as an FMI 2.0 Co-Simulation FMU meeting seatvib's seat port.
 //!
 //! This crate is only the variable table and a thin [`Model`] implementation over
-//! [`seatvib_vehicle::QuarterCarSimulator`]; the FMI API is `seatvib-fmi2`'s, the math and the
+//! [`seatvib_vehicle::QuarterCarSimulator`]; the FMI API is `seatvib-fmi`'s, the math and the
 //! road are `seatvib-vehicle`'s. Built as a cdylib it is the FMU binary; as an rlib it gives
 //! the modelDescription writer the table ([`description`]) and the documentation prose
 //! ([`documentation_html`]).
@@ -12,7 +12,7 @@
 //! (absolute seat accelerations; seat_az feeds through from seat_Fz), inputs `seat_Fx seat_Fz
 //! seat_My` (the plant's seat-load outputs).
 
-use seatvib_fmi2::{
+use seatvib_fmi::{
     Capabilities, DefaultExperiment, EnumType, Known, Model, ModelInfo, TableBuilder, Unknown,
     VarType, Variable as Var,
 };
@@ -454,7 +454,7 @@ impl Model for QuarterCarSeat {
     }
 }
 
-seatvib_fmi2::export_fmu!(QuarterCarSeat);
+seatvib_fmi::export_fmu!(QuarterCarSeat);
 
 /// The OSP-IS variable groups (rendered to `<ID>_OspModelDescription.xml`).
 pub mod osp;
@@ -515,7 +515,7 @@ pub fn documentation_html() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use seatvib_fmi2::{describe_with_vars, Causality};
+    use seatvib_fmi::{describe_with_vars, Causality};
 
     fn start_values() -> (QuarterCarVars, Vec<f64>) {
         let (description, vars) = describe_with_vars::<QuarterCarSeat>();

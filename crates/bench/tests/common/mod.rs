@@ -7,7 +7,7 @@
 use std::ffi::CString;
 use std::ptr;
 
-use seatvib_fmi2::ffi::{
+use seatvib_fmi::ffi::{
     fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2Status, fmi2Type, fmi2ValueReference,
     FMI2_CO_SIMULATION, FMI2_MODEL_EXCHANGE, FMI2_OK,
 };
@@ -265,10 +265,10 @@ macro_rules! exports_of {
 pub fn assert_continuous_time_allocates_nothing(
     api: Exports,
     me: MeExports,
-    description: &seatvib_fmi2::Description,
+    description: &seatvib_fmi::Description,
 ) {
-    let inputs = vrs_with(&description.variables, seatvib_fmi2::Causality::Input);
-    let outputs = vrs_with(&description.variables, seatvib_fmi2::Causality::Output);
+    let inputs = vrs_with(&description.variables, seatvib_fmi::Causality::Input);
+    let outputs = vrs_with(&description.variables, seatvib_fmi::Causality::Output);
     let id = description.info.model_identifier;
     let nx = description.states.len();
     assert!(nx > 0, "{id}: no continuous states");
@@ -319,7 +319,7 @@ impl Drop for Driver {
 
 /// Value references of the variables named `names` in `variables` (name, causality pairs
 /// given as the table order).
-pub fn vrs_of(table: &[seatvib_fmi2::Variable], names: &[&str]) -> Vec<u32> {
+pub fn vrs_of(table: &[seatvib_fmi::Variable], names: &[&str]) -> Vec<u32> {
     names
         .iter()
         .map(|n| {
@@ -332,11 +332,11 @@ pub fn vrs_of(table: &[seatvib_fmi2::Variable], names: &[&str]) -> Vec<u32> {
 }
 
 /// The value references of every Real variable of `causality`.
-pub fn vrs_with(table: &[seatvib_fmi2::Variable], causality: seatvib_fmi2::Causality) -> Vec<u32> {
+pub fn vrs_with(table: &[seatvib_fmi::Variable], causality: seatvib_fmi::Causality) -> Vec<u32> {
     table
         .iter()
         .enumerate()
-        .filter(|(_, v)| v.causality == causality && v.var_type == seatvib_fmi2::VarType::Real)
+        .filter(|(_, v)| v.causality == causality && v.var_type == seatvib_fmi::VarType::Real)
         .map(|(i, _)| i as u32)
         .collect()
 }
@@ -344,9 +344,9 @@ pub fn vrs_with(table: &[seatvib_fmi2::Variable], causality: seatvib_fmi2::Causa
 /// Drives every Real input of the FMU behind `api` with small sines and asserts that, after the
 /// first step at h, 1000 rounds of doStep and setReal + doStep + getReal (all Real outputs)
 /// allocate nothing.
-pub fn assert_steps_allocate_nothing(api: Exports, description: &seatvib_fmi2::Description) {
-    let inputs = vrs_with(&description.variables, seatvib_fmi2::Causality::Input);
-    let outputs = vrs_with(&description.variables, seatvib_fmi2::Causality::Output);
+pub fn assert_steps_allocate_nothing(api: Exports, description: &seatvib_fmi::Description) {
+    let inputs = vrs_with(&description.variables, seatvib_fmi::Causality::Input);
+    let outputs = vrs_with(&description.variables, seatvib_fmi::Causality::Output);
     let id = description.info.model_identifier;
     let mut fmu = Driver::start(api, &description.guid);
     let h = 1e-3;

@@ -41,7 +41,7 @@ from .master import (  # noqa: F401 - re-exported
 )
 from .interface import CONTROLLER_ID, PLANT_ID, SEAT_INPUTS, SEAT_MOTION, VEHICLES, iso8608_road
 
-DEFAULT_FMU_DIR = Path(__file__).resolve().parents[2] / "build" / "fmus"
+DEFAULT_FMU_DIR = Path(__file__).resolve().parents[3] / "build" / "fmus"
 
 # ---- where the FMUs are ----------------------------------------------------------------------
 

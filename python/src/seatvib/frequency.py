@@ -55,7 +55,7 @@ OUTPUT_CHANNELS = Q_NAMES + ["head_x", "head_z"]
 # Rigid-seat map (CONTROLLER.md section 2): rows x1 z1 theta1 theta2 s3, columns xs zs thetas.
 T_MAP = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 1], [0, 0, 0]], dtype=float)
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[3]
 # The independent reference values the tests compare against (tests/data/README.md).
 DEFAULT_REFERENCE = REPO / "tests" / "data" / "reference.json"
 

@@ -6,9 +6,9 @@ use std::cell::RefCell;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr;
 
-use seatvib_fmi2::export as x;
-use seatvib_fmi2::ffi::*;
-use seatvib_fmi2::{
+use seatvib_fmi::export as x;
+use seatvib_fmi::ffi::*;
+use seatvib_fmi::{
     describe, Capabilities, DefaultExperiment, EnumType, Model, ModelInfo, TableBuilder, VarType,
     Variability, Variable,
 };
@@ -142,7 +142,7 @@ unsafe extern "C" fn logger(
 }
 
 /// The toy's table registration, as `export_fmu!` makes one per model type.
-static TOY_TABLE: seatvib_fmi2::instance::TableSlot<Toy> = seatvib_fmi2::instance::TableSlot::new();
+static TOY_TABLE: seatvib_fmi::instance::TableSlot<Toy> = seatvib_fmi::instance::TableSlot::new();
 
 fn callbacks() -> fmi2CallbackFunctions {
     // SAFETY: on x86-64 and aarch64 Linux a non-variadic function with these fixed arguments
@@ -197,7 +197,7 @@ fn instantiate_with(guid: &str, kind: fmi2Type) -> fmi2Component {
 }
 
 fn instantiate_in<M: Model>(
-    table: &'static seatvib_fmi2::instance::TableSlot<M>,
+    table: &'static seatvib_fmi::instance::TableSlot<M>,
     guid: &str,
     kind: fmi2Type,
 ) -> fmi2Component {
@@ -628,8 +628,8 @@ impl Model for Relay {
     }
 }
 
-static RELAY_TABLE: seatvib_fmi2::instance::TableSlot<Relay> =
-    seatvib_fmi2::instance::TableSlot::new();
+static RELAY_TABLE: seatvib_fmi::instance::TableSlot<Relay> =
+    seatvib_fmi::instance::TableSlot::new();
 
 struct RelayFmu {
     c: fmi2Component,
@@ -702,7 +702,7 @@ impl RelayFmu {
         info
     }
 
-    fn enter(&self, name: &str, which: seatvib_fmi2::machine::Function) {
+    fn enter(&self, name: &str, which: seatvib_fmi::machine::Function) {
         // SAFETY: live component.
         assert_eq!(
             unsafe { x::enter_mode::<Relay>(self.c, name, which) },
@@ -718,7 +718,7 @@ fn the_description_carries_the_indicator_count() {
 
 #[test]
 fn model_exchange_changes_the_discrete_state_only_in_event_mode() {
-    use seatvib_fmi2::machine::Function;
+    use seatvib_fmi::machine::Function;
     let me = RelayFmu::new(FMI2_MODEL_EXCHANGE);
     me.set_u(2.0);
     me.initialize(); // event mode: the branch from u = 2 > 1

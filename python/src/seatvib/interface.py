@@ -13,7 +13,7 @@ def _shipped_fmus() -> list[tuple[str, str, str]]:
     """(model identifier, cargo package, role) of every shipped FMU, from
     modelDescription/fmus.txt: the one list of FMUs (the Rust packager and scripts/build_fmus.sh
     read it too)."""
-    path = Path(__file__).resolve().parents[2] / "modelDescription" / "fmus.txt"
+    path = Path(__file__).resolve().parents[3] / "modelDescription" / "fmus.txt"
     rows = []
     for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
         line = line.strip()

@@ -29,7 +29,7 @@ SSV_NS = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 NS = {"ssv": SSV_NS, "ssc": SSC_NS}
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[3]
 PRESETS = REPO / "presets"
 
 # SI base-unit exponents (SSP ssc:BaseUnit attributes) of the plant's parameter units

@@ -1293,7 +1293,7 @@ macro_rules! fmi2_model_exchange_symbols {
 /// Exports the FMI 2.0 functions for a model type, plus `pub fn description()` returning its
 /// [`crate::Description`].
 ///
-/// `seatvib_fmi2::export_fmu!(MyModel);` exports the 34 common and Co-Simulation functions and
+/// `seatvib_fmi::export_fmu!(MyModel);` exports the 34 common and Co-Simulation functions and
 /// the 10 Model Exchange ones of FMI 2.0, and the FMI 3.0 functions of [`crate::fmi3`]
 /// (`fmi3_exports`: all 75 functions of fmi3Functions.h) (one binary serves both interfaces; a model without
 /// [`crate::Capabilities::model_exchange`] refuses an ME `fmi2Instantiate`).
