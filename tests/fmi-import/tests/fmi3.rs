@@ -43,8 +43,7 @@ fn first_input(id: &str) -> Option<(u32, f64)> {
     desc.variables
         .iter()
         .position(|v| {
-            v.causality == seatvib_fmi::Causality::Input
-                && v.var_type == seatvib_fmi::VarType::Real
+            v.causality == seatvib_fmi::Causality::Input && v.var_type == seatvib_fmi::VarType::Real
         })
         .map(|vr| {
             let amplitude = match desc.variables[vr].unit {
