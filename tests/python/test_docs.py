@@ -1,7 +1,9 @@
-"""The FMUs' documentation: each .fmu carries documentation/index.html (seatvib-fmu package,
+"""The documentation. The FMUs': each .fmu carries documentation/index.html (seatvib-fmu package,
 modelDescription/src/doc.rs) with the variable table and a reference-run plot,
 documentation/reference_run.png (added by scripts/doc_plots.py, run by scripts/build_fmus.sh),
-and the rewritten archive still validates clean with fmpy.
+and the rewritten archive still validates clean with fmpy. The repository's: README.md and
+docs/*.md link only to tracked files and existing anchors, and name no Markdown file the
+repository does not track (the end of this file).
 """
 
 from __future__ import annotations
@@ -9,9 +11,12 @@ from __future__ import annotations
 import html
 import importlib.util
 import io
+import re
 import shutil
 import struct
+import subprocess
 import zipfile
+from pathlib import PurePosixPath
 
 import pytest
 
@@ -108,10 +113,6 @@ def test_adding_the_plot_keeps_the_other_members(tmp_path):
 # Every relative link points to a tracked file (and, with #anchor, to a heading of it that
 # exists, by GitHub's anchor rule); no page names a Markdown file the repository does not track
 # (the specification the docs replace stays outside); the README stays one short page.
-
-import re  # noqa: E402
-import subprocess  # noqa: E402
-from pathlib import PurePosixPath  # noqa: E402
 
 README_MAX_LINES = 200
 FENCE = re.compile(r"^\s*(```|~~~)")
