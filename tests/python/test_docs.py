@@ -257,7 +257,7 @@ def test_the_link_checker_finds_what_it_should():
     found = broken_links("docs/a.md", bad, tracked, pages.__getitem__)
     assert len(found) == 4, found
     assert untracked_md_names("docs/a.md", "see a.md, ../README.md, build/x.md\n", tracked) == []
-    assert len(untracked_md_names("docs/a.md", "see SPEC.md section 3\n", tracked)) == 1
+    assert len(untracked_md_names("docs/a.md", "see OUTSIDE.md section 3\n", tracked)) == 1
 
 
 def test_readme_and_docs_links_resolve():
