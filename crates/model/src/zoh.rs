@@ -3,7 +3,7 @@
 use std::fmt;
 use std::sync::{Arc, Mutex, PoisonError};
 
-use nalgebra::SMatrix;
+use seatvib_augmented_exp::hold_exponential;
 
 use crate::linear::{mat_vec_sum, InputVec, Mat10, Mat10x3, Mat10x9, Vec10, N_INPUTS, N_STATES};
 
@@ -59,49 +59,27 @@ impl Zoh {
     /// the identity step. No heap allocation. [`Zoh::ramp`] comes from a second, separate
     /// exponential (16x16), so `ad` and `bd` are those of the 19x19 one alone.
     pub fn new(a: &Mat10, b: &Mat10x9, h: f64) -> Zoh {
-        if !h.is_finite() {
+        // A non-finite h, or parameters near f64::MAX that overflow a column sum (the
+        // exponential's scaling loop would then not end), give NaN matrices: the guard is
+        // seatvib_augmented_exp's. [[A, Bp, 0], [0, 0, I], [0, 0, 0]] h: its exponential's
+        // top-right block is the integral over [0, h] of exp(A s) Bp (h - s) ds (finite when
+        // the 19x19 one is: its columns are those of A h, of B h, or h).
+        let bp: Mat10x3 = b
+            .fixed_view::<N_STATES, N_SEAT_POSITIONS>(0, 0)
+            .into_owned();
+        let Some((exponential, ramp_exponential)) =
+            hold_exponential::<N_STATES, N_INPUTS, N_AUGMENTED>(a, b, h, 0.0).and_then(|e| {
+                hold_exponential::<N_STATES, N_SEAT_POSITIONS, N_RAMP_AUGMENTED>(a, &bp, h, h)
+                    .map(|r| (e, r))
+            })
+        else {
             return Zoh {
                 h,
                 ad: Mat10::from_element(f64::NAN),
                 bd: Mat10x9::from_element(f64::NAN),
                 ramp: Mat10x3::from_element(f64::NAN),
             };
-        }
-        let mut augmented = SMatrix::<f64, N_AUGMENTED, N_AUGMENTED>::zeros();
-        augmented
-            .fixed_view_mut::<N_STATES, N_STATES>(0, 0)
-            .copy_from(&(a * h));
-        augmented
-            .fixed_view_mut::<N_STATES, N_INPUTS>(0, N_STATES)
-            .copy_from(&(b * h));
-        // Parameters near f64::MAX overflow a column sum, and the exponential's scaling loop
-        // would then not end: NaN matrices instead, like a non-finite h.
-        let finite = |m: &SMatrix<f64, N_AUGMENTED, N_AUGMENTED>| {
-            m.column_iter()
-                .all(|col| col.iter().map(|v| v.abs()).sum::<f64>().is_finite())
         };
-        if !finite(&augmented) {
-            return Zoh {
-                h,
-                ad: Mat10::from_element(f64::NAN),
-                bd: Mat10x9::from_element(f64::NAN),
-                ramp: Mat10x3::from_element(f64::NAN),
-            };
-        }
-        let exponential = augmented.exp();
-        // [[A, Bp, 0], [0, 0, I], [0, 0, 0]] h: its exponential's top-right block is the
-        // integral over [0, h] of exp(A s) Bp (h - s) ds.
-        let mut ramp_augmented = SMatrix::<f64, N_RAMP_AUGMENTED, N_RAMP_AUGMENTED>::zeros();
-        ramp_augmented
-            .fixed_view_mut::<N_STATES, N_STATES>(0, 0)
-            .copy_from(&(a * h));
-        ramp_augmented
-            .fixed_view_mut::<N_STATES, N_SEAT_POSITIONS>(0, N_STATES)
-            .copy_from(&(b.fixed_view::<N_STATES, N_SEAT_POSITIONS>(0, 0) * h));
-        for i in 0..N_SEAT_POSITIONS {
-            ramp_augmented[(N_STATES + i, N_STATES + N_SEAT_POSITIONS + i)] = h;
-        }
-        let ramp_exponential = ramp_augmented.exp();
         Zoh {
             h,
             ad: exponential

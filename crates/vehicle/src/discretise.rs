@@ -7,6 +7,7 @@
 //! compile time (a wrong `NA` fails to build).
 
 use nalgebra::{Const, DimMin, SMatrix, SVector};
+use seatvib_augmented_exp::hold_exponential;
 
 /// The exact discretisation of `x' = A x + B u` over a step `h` for an input that varies
 /// linearly over the step, `u(t + s h) = u0 + s (u1 - u0)`, `s` in [0, 1]:
@@ -24,13 +25,6 @@ pub struct HoldDiscretisation<const N: usize, const U: usize> {
     pub gamma0: SMatrix<f64, N, U>,
     /// First-order-hold correction `integral_0^h exp(A (h - t)) (t / h) dt B`.
     pub gamma1: SMatrix<f64, N, U>,
-}
-
-/// Whether every column of `m` has a finite absolute sum (the norm the matrix exponential
-/// scales by).
-pub fn one_norm_is_finite<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> bool {
-    m.column_iter()
-        .all(|col| col.iter().map(|v| v.abs()).sum::<f64>().is_finite())
 }
 
 impl<const N: usize, const U: usize> HoldDiscretisation<N, U> {
@@ -53,31 +47,17 @@ impl<const N: usize, const U: usize> HoldDiscretisation<N, U> {
         Const<NA>: DimMin<Const<NA>, Output = Const<NA>>,
     {
         const { assert!(NA == N + 2 * U, "NA must be N + 2 U") };
-        if !h.is_finite() {
+        // A non-finite h, or a column sum that overflows (parameters near f64::MAX; the
+        // exponential's scaling loop would not end), gives NaN matrices: the guard is
+        // seatvib_augmented_exp's.
+        let Some(e) = hold_exponential::<N, U, NA>(a, b, h, 1.0) else {
             return HoldDiscretisation {
                 h,
                 phi: SMatrix::from_element(f64::NAN),
                 gamma0: SMatrix::from_element(f64::NAN),
                 gamma1: SMatrix::from_element(f64::NAN),
             };
-        }
-        let mut augmented = SMatrix::<f64, NA, NA>::zeros();
-        augmented.fixed_view_mut::<N, N>(0, 0).copy_from(&(a * h));
-        augmented.fixed_view_mut::<N, U>(0, N).copy_from(&(b * h));
-        augmented
-            .fixed_view_mut::<U, U>(N, N + U)
-            .copy_from(&SMatrix::<f64, U, U>::identity());
-        // A column sum that overflows (parameters near f64::MAX) would make the exponential's
-        // scaling loop run without end: such a system gives NaN matrices, like a non-finite h.
-        if !one_norm_is_finite(&augmented) {
-            return HoldDiscretisation {
-                h,
-                phi: SMatrix::from_element(f64::NAN),
-                gamma0: SMatrix::from_element(f64::NAN),
-                gamma1: SMatrix::from_element(f64::NAN),
-            };
-        }
-        let e = augmented.exp();
+        };
         HoldDiscretisation {
             h,
             phi: e.fixed_view::<N, N>(0, 0).into_owned(),
@@ -263,12 +243,6 @@ mod tests {
         let b = SMatrix::<f64, 1, 1>::new(f64::MAX);
         let d = HoldDiscretisation::<1, 1>::new::<3>(&a, &b, 10.0);
         assert!(d.phi[0].is_nan() && d.gamma0[0].is_nan() && d.gamma1[0].is_nan());
-        assert!(one_norm_is_finite(&SMatrix::<f64, 2, 2>::from_element(
-            1e300
-        )));
-        assert!(!one_norm_is_finite(&SMatrix::<f64, 2, 2>::from_element(
-            f64::MAX
-        )));
     }
 
     #[test]
