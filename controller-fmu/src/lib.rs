@@ -14,6 +14,7 @@ use seatvib_fmi::{
     Capabilities, DefaultExperiment, EnumType, Known, Model, ModelInfo, TableBuilder, Unknown,
     VarType, Variability, Variable as Var,
 };
+use seatvib_fmu_shared::ports;
 use seatvib_model::{Complex, LinearModel, Params, N_PARAMS, PARAMETERS};
 
 mod saturation;
@@ -64,36 +65,36 @@ const STATE_NAMES: [(&str, &str); 10] = [
 
 const SEAT_NAMES: [(&str, &str, &str); 3] = [
     (
-        "seat_x",
-        "m",
+        ports::SEAT_X.name,
+        ports::SEAT_X.unit,
         "Seat fore-and-aft displacement (the plant's input seat_x)",
     ),
     (
-        "seat_z",
-        "m",
+        ports::SEAT_Z.name,
+        ports::SEAT_Z.unit,
         "Seat vertical displacement (the plant's input seat_z)",
     ),
     (
-        "seat_pitch",
-        "rad",
+        ports::SEAT_PITCH.name,
+        ports::SEAT_PITCH.unit,
         "Seat pitch (the plant's input seat_pitch)",
     ),
 ];
 
 const ACTUATORS: [(&str, &str, &str); 3] = [
     (
-        "Fx",
-        "N",
+        ports::ACTUATOR_FX.name,
+        ports::ACTUATOR_FX.unit,
         "Fore-and-aft actuator force on body 1 (wire to the plant's input Fx)",
     ),
     (
-        "Fz",
-        "N",
+        ports::ACTUATOR_FZ.name,
+        ports::ACTUATOR_FZ.unit,
         "Vertical actuator force on body 1 (wire to the plant's input Fz)",
     ),
     (
-        "My",
-        "N.m",
+        ports::ACTUATOR_MY.name,
+        ports::ACTUATOR_MY.unit,
         "Pitch actuator moment on body 1 (wire to the plant's input My)",
     ),
 ];
@@ -206,25 +207,24 @@ fn nalgebra_vector3(s: &[f64]) -> nalgebra::Vector3<f64> {
     nalgebra::Vector3::new(s[0], s[1], s[2])
 }
 
+/// The enumeration types the variables use.
+const ENUM_TYPES: &[&EnumType] = &[&POLE_MODE, &PLACEMENT, &observer::FEEDBACK];
+
 impl Model for Controller {
     type Vars = ControllerVars;
 
-    const INFO: ModelInfo = ModelInfo {
-        model_identifier: "PolePlacementController",
-        description: "Multivariable pole-placement controller for the 5-DOF seated body: relative \
+    const INFO: ModelInfo = seatvib_fmu_shared::model_info(
+        "PolePlacementController",
+        "Multivariable pole-placement controller for the 5-DOF seated body: relative \
                       displacement and absolute velocity feedback from seat actuators (Fx, Fz, \
                       My), gain designed at initialisation by modal placement (CONTROLLER.md).",
-        version: env!("CARGO_PKG_VERSION"),
-        author: "seatvib developers",
-        license: "MIT OR Apache-2.0",
-        copyright: "seatvib developers",
-        default_experiment: DefaultExperiment {
+        DefaultExperiment {
             start_time: 0.0,
             stop_time: 10.0,
             step_size: 1e-3,
         },
-        enum_types: &[&POLE_MODE, &PLACEMENT, &observer::FEEDBACK],
-    };
+        ENUM_TYPES,
+    );
 
     /// Model Exchange with no continuous states: the forces are a direct (static) function
     /// of the inputs. In ME the saturation is a discrete state with one event indicator per

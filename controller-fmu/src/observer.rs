@@ -510,9 +510,7 @@ impl Observer {
 
     /// Appends the estimate (19 little-endian f64).
     pub fn save(&self, out: &mut Vec<u8>) {
-        for x in self.estimate.iter() {
-            out.extend_from_slice(&x.to_le_bytes());
-        }
+        seatvib_fmu_shared::state::save_f64s(out, self.estimate.iter());
     }
 
     /// Restores what [`Observer::save`] wrote.

@@ -5,57 +5,15 @@
 //! connect group to group: the body's states and the seat displacements in, the actuator port
 //! out. Axes: X forward, Y to the left, Z up.
 
-/// `(group name, OSP-IS type, members, axes)`: see `seatvib_model_description::GroupDecl`.
-pub const VARIABLE_GROUPS: &[(&str, &str, &[&str], &[&str])] = &[
-    // the actuator port (to the plant)
-    ("actuator_force", "Force", &["Fx", "Fz"], &["x", "z"]),
-    ("actuator_moment", "Torque", &["My"], &["y"]),
-    // the plant's states
-    (
-        "pelvis_displacement",
-        "LinearDisplacement",
-        &["x1", "z1"],
-        &["x", "z"],
-    ),
-    (
-        "pelvis_velocity",
-        "LinearVelocity",
-        &["x1_dot", "z1_dot"],
-        &["x", "z"],
-    ),
-    ("trunk_pitch", "AngularDisplacement", &["theta1"], &["y"]),
-    (
-        "trunk_pitch_rate",
-        "AngularVelocity",
-        &["theta1_dot"],
-        &["y"],
-    ),
-    ("head_pitch", "AngularDisplacement", &["theta2"], &["y"]),
-    (
-        "head_pitch_rate",
-        "AngularVelocity",
-        &["theta2_dot"],
-        &["y"],
-    ),
-    ("viscera_displacement", "LinearDisplacement", &["s3"], &[]),
-    ("viscera_velocity", "LinearVelocity", &["s3_dot"], &[]),
-    // the seat displacements (from the vehicle)
-    (
-        "seat_displacement_x",
-        "LinearDisplacement",
-        &["seat_x"],
-        &["x"],
-    ),
-    (
-        "seat_displacement_z",
-        "LinearDisplacement",
-        &["seat_z"],
-        &["z"],
-    ),
-    (
-        "seat_rotation",
-        "AngularDisplacement",
-        &["seat_pitch"],
-        &["y"],
-    ),
+use seatvib_fmu_shared::ports::{
+    GroupDecl, ACTUATOR_GROUPS, BODY_STATE_GROUPS, SEAT_DISPLACEMENT_GROUPS,
+};
+
+/// `(group name, OSP-IS type, members, axes)`: see `seatvib_fmu_shared::ports::GroupDecl`; the
+/// seat-port, actuator-port and body-state groups are the shared ones of
+/// `seatvib_fmu_shared::ports`.
+pub const VARIABLE_GROUPS: &[GroupDecl] = seatvib_fmu_shared::variable_groups![
+    ACTUATOR_GROUPS,
+    BODY_STATE_GROUPS,
+    SEAT_DISPLACEMENT_GROUPS,
 ];

@@ -34,17 +34,9 @@ use seatvib_fmi::{units, Causality, Description, VarType};
 
 use crate::xml::escape;
 
-/// One variable group as an FMU crate declares it: `(name, OSP-IS type, members, axes)`.
-///
-/// For a quantity group the members are variable names and `axes` is empty or one of `"x"`,
-/// `"y"`, `"z"` per member; for a port the members are the names of its two quantity groups
-/// (declared in the same list) and `axes` is empty.
-pub type GroupDecl = (
-    &'static str,
-    &'static str,
-    &'static [&'static str],
-    &'static [&'static str],
-);
+/// One variable group as an FMU crate declares it: `(name, OSP-IS type, members, axes)`
+/// (defined with the shared port groups in `seatvib_fmu_shared::ports`).
+pub use seatvib_fmu_shared::ports::GroupDecl;
 
 /// The XML namespace of OSP-IS 1.0 model descriptions (schema version 1.0.1).
 pub const OSP_NAMESPACE: &str = "https://open-simulation-platform.com/OspModelDescription/1.0.1";

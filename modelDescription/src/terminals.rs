@@ -13,45 +13,11 @@ use seatvib_fmi::Description;
 
 use crate::xml::{escape, Attrs};
 
-/// One port: the terminal's name, kind, description and member variables.
-#[derive(Clone, Copy, Debug)]
-pub struct Port {
-    /// Terminal name.
-    pub name: &'static str,
-    /// `terminalKind`: what the terminal connects to (a port of the same kind).
-    pub kind: &'static str,
-    /// One-line description.
-    pub description: &'static str,
-    /// Member variables (the member name is the variable name).
-    pub members: &'static [&'static str],
-}
+/// One port as a terminal: its name, kind, description and member variables.
+pub use seatvib_fmu_shared::ports::Terminal as Port;
 
-/// The seat port (README "The seat port") and the actuator port.
-pub const PORTS: &[Port] = &[
-    Port {
-        name: "seat",
-        kind: "org.seatvib.SeatPort",
-        description: "Seat motion at the contact point O (vehicle to occupant) and the occupant's \
-                      dynamic load on the seat (occupant to vehicle)",
-        members: &[
-            "seat_x",
-            "seat_z",
-            "seat_pitch",
-            "seat_vx",
-            "seat_vz",
-            "seat_pitch_rate",
-            "seat_Fx",
-            "seat_Fz",
-            "seat_My",
-        ],
-    },
-    Port {
-        name: "actuator",
-        kind: "org.seatvib.ActuatorPort",
-        description: "Seat actuator loads Fx, Fz, My (controller to occupant)",
-        members: &["Fx", "Fz", "My"],
-    },
-];
+/// The seat port and the actuator port (defined once, in `seatvib_fmu_shared::ports`).
+pub use seatvib_fmu_shared::ports::TERMINALS as PORTS;
 
 /// The ports `desc` has completely.
 pub fn ports_of(desc: &Description) -> Vec<&'static Port> {

@@ -11,6 +11,7 @@ use seatvib_fmi::{
     Capabilities, DefaultExperiment, Known, Model, ModelInfo, TableBuilder, Unknown, VarType,
     Variable as Var,
 };
+use seatvib_fmu_shared::ports;
 use seatvib_model::{
     HeadPoint, InputVec, LinearModel, Params, PlantSimulator, SeatInput, Vec10, Vec5,
     HEAD_POINT_PARAMETERS, N_PARAMS, N_SEAT_DISPLACEMENTS, PARAMETERS,
@@ -31,56 +32,56 @@ const N_ME_STATES: usize = 10 + N_SEAT_DISPLACEMENTS;
 /// model's input vector v = [xs, zs, thetas, xs', zs', thetas', Fx, Fz, My].
 const INPUTS: [(&str, &str, Option<&str>, &str); 9] = [
     (
-        "seat_x",
-        "m",
+        ports::SEAT_X.name,
+        ports::SEAT_X.unit,
         Some("mm"),
         "Seat fore-and-aft displacement at O (forward +)",
     ),
     (
-        "seat_z",
-        "m",
+        ports::SEAT_Z.name,
+        ports::SEAT_Z.unit,
         Some("mm"),
         "Seat vertical displacement at O (up +)",
     ),
     (
-        "seat_pitch",
-        "rad",
+        ports::SEAT_PITCH.name,
+        ports::SEAT_PITCH.unit,
         Some("deg"),
         "Seat pitch about O (forward lean +)",
     ),
     (
-        "seat_vx",
-        "m/s",
+        ports::SEAT_VX.name,
+        ports::SEAT_VX.unit,
         None,
         "Seat fore-and-aft velocity (derivative of seat_x)",
     ),
     (
-        "seat_vz",
-        "m/s",
+        ports::SEAT_VZ.name,
+        ports::SEAT_VZ.unit,
         None,
         "Seat vertical velocity (derivative of seat_z)",
     ),
     (
-        "seat_pitch_rate",
-        "rad/s",
+        ports::SEAT_PITCH_RATE.name,
+        ports::SEAT_PITCH_RATE.unit,
         None,
         "Seat pitch rate (derivative of seat_pitch)",
     ),
     (
-        "Fx",
-        "N",
+        ports::ACTUATOR_FX.name,
+        ports::ACTUATOR_FX.unit,
         None,
         "Actuator fore-and-aft force on body 1 at P1 (reaction on the seat)",
     ),
     (
-        "Fz",
-        "N",
+        ports::ACTUATOR_FZ.name,
+        ports::ACTUATOR_FZ.unit,
         None,
         "Actuator vertical force on body 1 at P1 (reaction on the seat)",
     ),
     (
-        "My",
-        "N.m",
+        ports::ACTUATOR_MY.name,
+        ports::ACTUATOR_MY.unit,
         None,
         "Actuator pitch moment on body 1 (reaction on the seat)",
     ),
@@ -238,23 +239,19 @@ impl Plant {
 impl Model for Plant {
     type Vars = PlantVars;
 
-    const INFO: ModelInfo = ModelInfo {
-        model_identifier: "SeatedBody5DOF",
-        description: "5-DOF seated human body (femur/pelvis/vertebra, head, viscera) in the \
+    const INFO: ModelInfo = seatvib_fmu_shared::model_info(
+        "SeatedBody5DOF",
+        "5-DOF seated human body (femur/pelvis/vertebra, head, viscera) in the \
                       sagittal plane: seat motion and actuator loads in, body motion and seat \
                       loads out. Linearised about static equilibrium, exact zero-order-hold \
                       stepping.",
-        version: env!("CARGO_PKG_VERSION"),
-        author: "seatvib developers",
-        license: "MIT OR Apache-2.0",
-        copyright: "seatvib developers",
-        default_experiment: DefaultExperiment {
+        DefaultExperiment {
             start_time: 0.0,
             stop_time: 10.0,
             step_size: 1e-3,
         },
-        enum_types: &[],
-    };
+        &[],
+    );
 
     const CAPABILITIES: Capabilities = Capabilities {
         model_exchange: true,
@@ -456,16 +453,16 @@ impl Model for Plant {
         // Each seat load feeds through from its own seat displacement, rate and actuator load.
         let seat_loads = t.add(
             Var::output(
-                "seat_Fx",
-                Some("N"),
+                ports::SEAT_FX.name,
+                Some(ports::SEAT_FX.unit),
                 "Fore-and-aft force of the body on the seat at O: kx (x1-xs) + cx (x1'-xs') - Fx",
             )
             .with_dependencies(&[seat(0), seat(3), seat(6)]),
         );
         t.add(
             Var::output(
-                "seat_Fz",
-                Some("N"),
+                ports::SEAT_FZ.name,
+                Some(ports::SEAT_FZ.unit),
                 "Vertical force of the body on the seat at O, dynamic part (without the weight \
                  m_t g): kz (z1-zs) + cz (z1'-zs') - Fz",
             )
@@ -473,8 +470,8 @@ impl Model for Plant {
         );
         t.add(
             Var::output(
-                "seat_My",
-                Some("N.m"),
+                ports::SEAT_MY.name,
+                Some(ports::SEAT_MY.unit),
                 "Pitch moment of the body on the seat about O, dynamic part: ktheta (theta1 - \
                  thetas) + ctheta (theta1' - thetas') - My",
             )
@@ -632,28 +629,15 @@ impl Model for Plant {
 
     /// The body state x (10 f64), then the integrated seat displacements (3 f64).
     fn save_state(&self, out: &mut Vec<u8>) {
-        for s in self.sim.x.iter().chain(&self.sim.seat) {
-            out.extend_from_slice(&s.to_le_bytes());
-        }
+        seatvib_fmu_shared::state::save_f64s(out, self.sim.x.iter().chain(&self.sim.seat));
     }
 
     fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        if bytes.len() != 8 * N_ME_STATES {
-            return Err(format!(
-                "plant state must be {} bytes (10 body states and 3 integrated seat \
-                 displacements, f64), got {}",
-                8 * N_ME_STATES,
-                bytes.len()
-            ));
-        }
-        let mut numbers = [0.0; N_ME_STATES];
-        for (i, chunk) in bytes.chunks_exact(8).enumerate() {
-            let value = f64::from_le_bytes(chunk.try_into().expect("8 bytes"));
-            if !value.is_finite() {
-                return Err(format!("plant state entry {i} is not finite"));
-            }
-            numbers[i] = value;
-        }
+        let numbers: [f64; N_ME_STATES] = seatvib_fmu_shared::state::load_f64s(
+            bytes,
+            "plant",
+            "10 body states and 3 integrated seat displacements, f64",
+        )?;
         self.sim.set_state(Vec10::from_column_slice(&numbers[..10]));
         self.sim.seat.copy_from_slice(&numbers[10..]);
         Ok(())

@@ -24,157 +24,89 @@
 //!   (`pelvis_displacement`, `pelvis_velocity`), trunk and head pitch, viscera; their
 //!   accelerations and the head point's.
 
-/// `(group name, OSP-IS type, members, axes)`: see `seatvib_model_description::GroupDecl`.
-pub const VARIABLE_GROUPS: &[(&str, &str, &[&str], &[&str])] = &[
-    // the seat port: power bonds
-    (
-        "seat_port_x",
-        "LinearMechanicalPort",
-        &["seat_load_x", "seat_velocity_x"],
-        &[],
-    ),
-    ("seat_load_x", "Force", &["seat_Fx"], &["x"]),
-    ("seat_velocity_x", "LinearVelocity", &["seat_vx"], &["x"]),
-    (
-        "seat_port_z",
-        "LinearMechanicalPort",
-        &["seat_load_z", "seat_velocity_z"],
-        &[],
-    ),
-    ("seat_load_z", "Force", &["seat_Fz"], &["z"]),
-    ("seat_velocity_z", "LinearVelocity", &["seat_vz"], &["z"]),
-    (
-        "seat_pitch_port",
-        "AngularMechanicalPort",
-        &["seat_moment", "seat_pitch_velocity"],
-        &[],
-    ),
-    ("seat_moment", "Torque", &["seat_My"], &["y"]),
-    (
-        "seat_pitch_velocity",
-        "AngularVelocity",
-        &["seat_pitch_rate"],
-        &["y"],
-    ),
-    // the seat port: displacements
-    (
-        "seat_displacement_x",
-        "LinearDisplacement",
-        &["seat_x"],
-        &["x"],
-    ),
-    (
-        "seat_displacement_z",
-        "LinearDisplacement",
-        &["seat_z"],
-        &["z"],
-    ),
-    (
-        "seat_rotation",
-        "AngularDisplacement",
-        &["seat_pitch"],
-        &["y"],
-    ),
-    // the occupant's load in the z-down vehicle frame
-    (
-        "seat_load_on_vehicle_x",
-        "Force",
-        &["seat_load_on_vehicle_x"],
-        &["x"],
-    ),
-    (
-        "seat_load_on_vehicle_z_down",
-        "Force",
-        &["seat_load_on_vehicle_z_down"],
-        &["z"],
-    ),
-    (
-        "seat_moment_on_vehicle",
-        "Torque",
-        &["seat_load_on_vehicle_My_nose_up"],
-        &["y"],
-    ),
-    // the seat displacements integrated from the velocities (seat_input = velocity)
-    (
-        "seat_integrated_displacement_x",
-        "LinearDisplacement",
-        &["seat_x_integrated"],
-        &["x"],
-    ),
-    (
-        "seat_integrated_displacement_z",
-        "LinearDisplacement",
-        &["seat_z_integrated"],
-        &["z"],
-    ),
-    (
-        "seat_integrated_rotation",
-        "AngularDisplacement",
-        &["seat_pitch_integrated"],
-        &["y"],
-    ),
-    // the actuator port (from the controller)
-    ("actuator_force", "Force", &["Fx", "Fz"], &["x", "z"]),
-    ("actuator_moment", "Torque", &["My"], &["y"]),
-    // the body's states (to the controller)
-    (
-        "pelvis_displacement",
-        "LinearDisplacement",
-        &["x1", "z1"],
-        &["x", "z"],
-    ),
-    (
-        "pelvis_velocity",
-        "LinearVelocity",
-        &["x1_dot", "z1_dot"],
-        &["x", "z"],
-    ),
-    ("trunk_pitch", "AngularDisplacement", &["theta1"], &["y"]),
-    (
-        "trunk_pitch_rate",
-        "AngularVelocity",
-        &["theta1_dot"],
-        &["y"],
-    ),
-    ("head_pitch", "AngularDisplacement", &["theta2"], &["y"]),
-    (
-        "head_pitch_rate",
-        "AngularVelocity",
-        &["theta2_dot"],
-        &["y"],
-    ),
-    // along the viscera axis in body 1: no x/y/z axis
-    ("viscera_displacement", "LinearDisplacement", &["s3"], &[]),
-    ("viscera_velocity", "LinearVelocity", &["s3_dot"], &[]),
-    // accelerations
-    (
-        "pelvis_acceleration",
-        "LinearAcceleration",
-        &["x1_ddot", "z1_ddot"],
-        &["x", "z"],
-    ),
-    (
-        "trunk_pitch_acceleration",
-        "AngularAcceleration",
-        &["theta1_ddot"],
-        &["y"],
-    ),
-    (
-        "head_pitch_acceleration",
-        "AngularAcceleration",
-        &["theta2_ddot"],
-        &["y"],
-    ),
-    (
-        "viscera_acceleration",
-        "LinearAcceleration",
-        &["s3_ddot"],
-        &[],
-    ),
-    (
-        "head_acceleration",
-        "LinearAcceleration",
-        &["head_ax", "head_az"],
-        &["x", "z"],
-    ),
+use seatvib_fmu_shared::ports::{
+    GroupDecl, ACTUATOR_GROUPS, BODY_STATE_GROUPS, SEAT_DISPLACEMENT_GROUPS, SEAT_POWER_BOND_GROUPS,
+};
+
+/// `(group name, OSP-IS type, members, axes)`: see `seatvib_fmu_shared::ports::GroupDecl`; the
+/// seat-port, actuator-port and body-state groups are the shared ones of
+/// `seatvib_fmu_shared::ports`.
+pub const VARIABLE_GROUPS: &[GroupDecl] = seatvib_fmu_shared::variable_groups![
+    SEAT_POWER_BOND_GROUPS,
+    SEAT_DISPLACEMENT_GROUPS,
+    [
+        // the occupant's load in the z-down vehicle frame
+        (
+            "seat_load_on_vehicle_x",
+            "Force",
+            &["seat_load_on_vehicle_x"],
+            &["x"],
+        ),
+        (
+            "seat_load_on_vehicle_z_down",
+            "Force",
+            &["seat_load_on_vehicle_z_down"],
+            &["z"],
+        ),
+        (
+            "seat_moment_on_vehicle",
+            "Torque",
+            &["seat_load_on_vehicle_My_nose_up"],
+            &["y"],
+        ),
+        // the seat displacements integrated from the velocities (seat_input = velocity)
+        (
+            "seat_integrated_displacement_x",
+            "LinearDisplacement",
+            &["seat_x_integrated"],
+            &["x"],
+        ),
+        (
+            "seat_integrated_displacement_z",
+            "LinearDisplacement",
+            &["seat_z_integrated"],
+            &["z"],
+        ),
+        (
+            "seat_integrated_rotation",
+            "AngularDisplacement",
+            &["seat_pitch_integrated"],
+            &["y"],
+        ),
+    ],
+    ACTUATOR_GROUPS,
+    BODY_STATE_GROUPS,
+    [
+        // accelerations
+        (
+            "pelvis_acceleration",
+            "LinearAcceleration",
+            &["x1_ddot", "z1_ddot"],
+            &["x", "z"],
+        ),
+        (
+            "trunk_pitch_acceleration",
+            "AngularAcceleration",
+            &["theta1_ddot"],
+            &["y"],
+        ),
+        (
+            "head_pitch_acceleration",
+            "AngularAcceleration",
+            &["theta2_ddot"],
+            &["y"],
+        ),
+        (
+            "viscera_acceleration",
+            "LinearAcceleration",
+            &["s3_ddot"],
+            &[],
+        ),
+        (
+            "head_acceleration",
+            "LinearAcceleration",
+            &["head_ax", "head_az"],
+            &["x", "z"],
+        ),
+    ],
 ];

@@ -6,7 +6,22 @@ fmpy.
 
 from __future__ import annotations
 
+import json
+from importlib import resources
 from pathlib import Path
+
+
+def _data(name: str) -> dict:
+    """A JSON file of seatvib/data/, generated from the Rust sources (see its generated_by)."""
+    return json.loads(resources.files("seatvib").joinpath("data", name).read_text(encoding="utf-8"))
+
+
+# the seat port and the actuator port, defined once in crates/fmu-shared/src/ports.rs
+_PORTS = _data("ports.json")
+
+
+def _names(key: str) -> list[str]:
+    return [m["name"] for m in _PORTS[key]]
 
 
 def _shipped_fmus() -> list[tuple[str, str, str]]:
@@ -47,9 +62,9 @@ DAMPING_PARAMETERS = ["cx", "cz", "ctheta", "ch", "cv"]
 
 # inputs: seat motion w = [xs zs thetas xs' zs' thetas'] and actuator loads u = [Fx Fz My], in
 # the order of the state-space input vector v = [w; u] (reference.json's Bw, Bu columns)
-SEAT_INPUTS = ["seat_x", "seat_z", "seat_pitch", "seat_vx", "seat_vz", "seat_pitch_rate"]
+SEAT_INPUTS = _names("seat_motion")
 SEAT_POSITIONS = SEAT_INPUTS[:3]
-ACTUATORS = ["Fx", "Fz", "My"]
+ACTUATORS = _names("actuator")
 INPUTS = SEAT_INPUTS + ACTUATORS
 
 # outputs: x = [q; q'] (no direct feedthrough), q'', head accelerations, seat loads
@@ -58,7 +73,7 @@ QD = [n + "_dot" for n in Q]
 STATES = Q + QD
 ACCELERATIONS = [n + "_ddot" for n in Q]
 HEAD = ["head_ax", "head_az"]
-LOADS = ["seat_Fx", "seat_Fz", "seat_My"]
+LOADS = _names("seat_loads")
 PLANT_OUTPUTS = STATES + ACCELERATIONS + HEAD + LOADS
 
 # ---- the controller, PolePlacementController --------------------------------------------------
@@ -72,12 +87,12 @@ POLE_IM_NAMES = [f"cl_pole_im[{i + 1}]" for i in range(10)]
 
 # ---- the seat port of a vehicle FMU (QuarterCarSeat, HalfCarSeat, any other) -------------------
 SEAT_MOTION = SEAT_INPUTS  # its outputs: the plant's seat inputs, by the same names
-SEAT_ACCELERATIONS = ["seat_ax", "seat_az", "seat_pitch_acc"]  # optional outputs
+SEAT_ACCELERATIONS = _names("seat_accelerations")  # optional outputs
 SEAT_LOADS = LOADS  # its inputs: the plant's seat-load outputs
 SEAT_PORT_UNITS = {
-    "seat_x": "m", "seat_z": "m", "seat_pitch": "rad", "seat_vx": "m/s", "seat_vz": "m/s",
-    "seat_pitch_rate": "rad/s", "seat_ax": "m/s2", "seat_az": "m/s2", "seat_pitch_acc": "rad/s2",
-    "seat_Fx": "N", "seat_Fz": "N", "seat_My": "N.m",
+    m["name"]: m["unit"]
+    for key in ("seat_motion", "seat_accelerations", "seat_loads")
+    for m in _PORTS[key]
 }
 # relative strokes body - seat: name -> (plant output, seat displacement)
 STROKES = {"stroke_x": ("x1", "seat_x"), "stroke_z": ("z1", "seat_z"),

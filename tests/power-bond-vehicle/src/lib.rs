@@ -168,22 +168,18 @@ impl PowerBondVehicle {
 impl Model for PowerBondVehicle {
     type Vars = Vars;
 
-    const INFO: ModelInfo = ModelInfo {
-        model_identifier: "PowerBondVehicle",
-        description: "Test vehicle of power-bond kind (not shipped): chassis on a suspension \
+    const INFO: ModelInfo = seatvib_fmu_shared::model_info(
+        "PowerBondVehicle",
+        "Test vehicle of power-bond kind (not shipped): chassis on a suspension \
                       to a wheel on a tyre to the road; input force, outputs velocity and \
                       acceleration of the chassis, all positive down. Linear, exact stepping.",
-        version: env!("CARGO_PKG_VERSION"),
-        author: "seatvib developers",
-        license: "MIT OR Apache-2.0",
-        copyright: "seatvib developers",
-        default_experiment: DefaultExperiment {
+        DefaultExperiment {
             start_time: 0.0,
             stop_time: 10.0,
             step_size: 1e-3,
         },
-        enum_types: &[],
-    };
+        &[],
+    );
 
     fn declare(t: &mut TableBuilder) -> Vars {
         let params = t.add_all(
@@ -259,25 +255,12 @@ impl Model for PowerBondVehicle {
     }
 
     fn save_state(&self, out: &mut Vec<u8>) {
-        for s in self.x.iter() {
-            out.extend_from_slice(&s.to_le_bytes());
-        }
+        seatvib_fmu_shared::state::save_f64s(out, self.x.iter());
     }
 
     fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        if bytes.len() != 32 {
-            return Err(format!(
-                "vehicle state must be 32 bytes (4 f64), got {}",
-                bytes.len()
-            ));
-        }
-        for (i, chunk) in bytes.chunks_exact(8).enumerate() {
-            let value = f64::from_le_bytes(chunk.try_into().expect("8 bytes"));
-            if !value.is_finite() {
-                return Err(format!("vehicle state entry {i} is not finite"));
-            }
-            self.x[i] = value;
-        }
+        let numbers: [f64; 4] = seatvib_fmu_shared::state::load_f64s(bytes, "vehicle", "4 f64")?;
+        self.x = State::from(numbers);
         Ok(())
     }
 }

@@ -8,8 +8,11 @@
 //! the same name) without a sign change, while its velocity is the opposite of the plant's
 //! `seat_vz` (up +).
 
-/// `(group name, OSP-IS type, members, axes)`: see `seatvib_model_description::GroupDecl`.
-pub const VARIABLE_GROUPS: &[(&str, &str, &[&str], &[&str])] = &[
+use seatvib_fmu_shared::ports::GroupDecl;
+
+/// `(group name, OSP-IS type, members, axes)`: see `seatvib_fmu_shared::ports::GroupDecl` (no
+/// seat port: this vehicle's chassis port is a power bond of its own).
+pub const VARIABLE_GROUPS: &[GroupDecl] = seatvib_fmu_shared::variable_groups![[
     (
         "chassis_port",
         "LinearMechanicalPort",
@@ -25,4 +28,4 @@ pub const VARIABLE_GROUPS: &[(&str, &str, &[&str], &[&str])] = &[
         &["z"],
     ),
     ("road", "LinearDisplacement", &["road_displacement"], &["z"]),
-];
+],];

@@ -17,6 +17,7 @@ use seatvib_fmi::{
     Capabilities, DefaultExperiment, EnumType, Known, Model, ModelInfo, TableBuilder, Unknown,
     VarType, Variable as Var,
 };
+use seatvib_fmu_shared::ports;
 use seatvib_vehicle::doc::{parameter_table_rows, road_section_html};
 use seatvib_vehicle::{
     HalfCarParams, HalfCarSimulator, HalfCarState, ParamKind, ParamSpec, RoadParams, SeatLoads,
@@ -66,56 +67,56 @@ enum Feedthrough {
 /// The output block, in value-reference order: (name, unit, feedthrough, description).
 const OUTPUTS: [(&str, &str, Feedthrough, &str); 17] = [
     (
-        "seat_x",
-        "m",
+        ports::SEAT_X.name,
+        ports::SEAT_X.unit,
         Feedthrough::None,
         "Seat fore-and-aft displacement (forward +): seat_above_cg * body_pitch",
     ),
     (
-        "seat_z",
-        "m",
+        ports::SEAT_Z.name,
+        ports::SEAT_Z.unit,
         Feedthrough::None,
         "Seat vertical displacement (up +): body_z - seat_ahead_of_cg * body_pitch",
     ),
     (
-        "seat_pitch",
-        "rad",
+        ports::SEAT_PITCH.name,
+        ports::SEAT_PITCH.unit,
         Feedthrough::None,
         "Seat pitch (forward lean +): body_pitch",
     ),
     (
-        "seat_vx",
-        "m/s",
+        ports::SEAT_VX.name,
+        ports::SEAT_VX.unit,
         Feedthrough::None,
         "Seat fore-and-aft velocity",
     ),
     (
-        "seat_vz",
-        "m/s",
+        ports::SEAT_VZ.name,
+        ports::SEAT_VZ.unit,
         Feedthrough::None,
         "Seat vertical velocity",
     ),
     (
-        "seat_pitch_rate",
-        "rad/s",
+        ports::SEAT_PITCH_RATE.name,
+        ports::SEAT_PITCH_RATE.unit,
         Feedthrough::None,
         "Seat pitch rate",
     ),
     (
-        "seat_ax",
-        "m/s2",
+        ports::SEAT_AX.name,
+        ports::SEAT_AX.unit,
         Feedthrough::Loads,
         "Absolute seat fore-and-aft acceleration (linearised)",
     ),
     (
-        "seat_az",
-        "m/s2",
+        ports::SEAT_AZ.name,
+        ports::SEAT_AZ.unit,
         Feedthrough::Loads,
         "Absolute seat vertical acceleration (without g)",
     ),
     (
-        "seat_pitch_acc",
-        "rad/s2",
+        ports::SEAT_PITCH_ACC.name,
+        ports::SEAT_PITCH_ACC.unit,
         Feedthrough::Loads,
         "Seat pitch acceleration",
     ),
@@ -308,28 +309,27 @@ impl HalfCarSeat {
     }
 }
 
+/// The enumeration types the variables use.
+const ENUM_TYPES: &[&EnumType] = &[&ROAD_MODE, &ROAD_CLASS];
+
 impl Model for HalfCarSeat {
     type Vars = HalfCarVars;
 
-    const INFO: ModelInfo = ModelInfo {
-        model_identifier: "HalfCarSeat",
-        description: "Pitch-plane half car (body heave and pitch, front and rear axle on \
+    const INFO: ModelInfo = seatvib_fmu_shared::model_info(
+        "HalfCarSeat",
+        "Pitch-plane half car (body heave and pitch, front and rear axle on \
                       suspensions and tyres, the rear wheel seeing the front road wheelbase / \
                       speed later) with the seat at a point on the body, on a built-in road \
                       (ISO 8608 class A-H, sine, half-cosine bump or external inputs): the \
                       occupant's seat loads in, the seat motion out (seatvib seat port). \
                       Linear, exact stepping.",
-        version: env!("CARGO_PKG_VERSION"),
-        author: "seatvib developers",
-        license: "MIT OR Apache-2.0",
-        copyright: "seatvib developers",
-        default_experiment: DefaultExperiment {
+        DefaultExperiment {
             start_time: 0.0,
             stop_time: 30.0,
             step_size: 1e-3,
         },
-        enum_types: &[&ROAD_MODE, &ROAD_CLASS],
-    };
+        ENUM_TYPES,
+    );
 
     const CAPABILITIES: Capabilities = Capabilities {
         model_exchange: true,
@@ -418,24 +418,24 @@ impl Model for HalfCarSeat {
         let vehicle_params = t.add_all(HALF_CAR_PARAMETERS.iter().map(parameter));
         let road_params = t.add_all(ROAD_PARAMETERS.iter().map(parameter));
         let seat_fx = t.add(Var::input(
-            "seat_Fx",
+            ports::SEAT_FX.name,
             0.0,
-            Some("N"),
+            Some(ports::SEAT_FX.unit),
             "Occupant's dynamic fore-and-aft load on the seat along +X (plant output seat_Fx); \
              acts on the body at the seat point (through its moment: the body has no \
              fore-and-aft freedom)",
         ));
         let seat_fz = t.add(Var::input(
-            "seat_Fz",
+            ports::SEAT_FZ.name,
             0.0,
-            Some("N"),
+            Some(ports::SEAT_FZ.unit),
             "Occupant's dynamic vertical load on the seat along +Z (plant output seat_Fz); \
              acts on the body at the seat point",
         ));
         let seat_my = t.add(Var::input(
-            "seat_My",
+            ports::SEAT_MY.name,
             0.0,
-            Some("N.m"),
+            Some(ports::SEAT_MY.unit),
             "Occupant's dynamic pitch moment on the seat about +Y (plant output seat_My); acts \
              on the body",
         ));
@@ -586,28 +586,15 @@ impl Model for HalfCarSeat {
     }
 
     fn save_state(&self, out: &mut Vec<u8>) {
-        for s in self.sim.state().iter() {
-            out.extend_from_slice(&s.to_le_bytes());
-        }
+        seatvib_fmu_shared::state::save_f64s(out, self.sim.state().iter());
     }
 
     fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let expected = 8 * HALF_CAR_STATES;
-        if bytes.len() != expected {
-            return Err(format!(
-                "half-car state must be {expected} bytes ({HALF_CAR_STATES} states, f64; the \
-                 time is the FMU's), got {}",
-                bytes.len()
-            ));
-        }
-        let mut numbers = [0.0; HALF_CAR_STATES];
-        for (i, chunk) in bytes.chunks_exact(8).enumerate() {
-            let value = f64::from_le_bytes(chunk.try_into().expect("8 bytes"));
-            if !value.is_finite() {
-                return Err(format!("half-car state entry {i} is not finite"));
-            }
-            numbers[i] = value;
-        }
+        let numbers: [f64; HALF_CAR_STATES] = seatvib_fmu_shared::state::load_f64s(
+            bytes,
+            "half-car",
+            &format!("{HALF_CAR_STATES} states, f64; the time is the FMU's"),
+        )?;
         let x = HalfCarState::from_column_slice(&numbers);
         self.sim.set_state(x);
         Ok(())

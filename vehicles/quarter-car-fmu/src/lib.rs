@@ -16,6 +16,7 @@ use seatvib_fmi::{
     Capabilities, DefaultExperiment, EnumType, Known, Model, ModelInfo, TableBuilder, Unknown,
     VarType, Variable as Var,
 };
+use seatvib_fmu_shared::ports;
 use seatvib_vehicle::doc::{parameter_table_rows, road_section_html};
 use seatvib_vehicle::{
     ParamKind, ParamSpec, QuarterCarParams, QuarterCarSimulator, QuarterCarState, RoadParams,
@@ -52,36 +53,48 @@ fn parameter(spec: &ParamSpec) -> Var {
 /// The output block, in value-reference order: (name, unit, description).
 const OUTPUTS: [(&str, &str, &str); 15] = [
     (
-        "seat_x",
-        "m",
+        ports::SEAT_X.name,
+        ports::SEAT_X.unit,
         "Seat fore-and-aft displacement (always 0: no fore-and-aft freedom)",
     ),
     (
-        "seat_z",
-        "m",
+        ports::SEAT_Z.name,
+        ports::SEAT_Z.unit,
         "Seat vertical displacement (up +): the seat frame",
     ),
     (
-        "seat_pitch",
-        "rad",
+        ports::SEAT_PITCH.name,
+        ports::SEAT_PITCH.unit,
         "Seat pitch (always 0: no pitch freedom)",
     ),
-    ("seat_vx", "m/s", "Seat fore-and-aft velocity (always 0)"),
-    ("seat_vz", "m/s", "Seat vertical velocity"),
-    ("seat_pitch_rate", "rad/s", "Seat pitch rate (always 0)"),
     (
-        "seat_ax",
-        "m/s2",
+        ports::SEAT_VX.name,
+        ports::SEAT_VX.unit,
+        "Seat fore-and-aft velocity (always 0)",
+    ),
+    (
+        ports::SEAT_VZ.name,
+        ports::SEAT_VZ.unit,
+        "Seat vertical velocity",
+    ),
+    (
+        ports::SEAT_PITCH_RATE.name,
+        ports::SEAT_PITCH_RATE.unit,
+        "Seat pitch rate (always 0)",
+    ),
+    (
+        ports::SEAT_AX.name,
+        ports::SEAT_AX.unit,
         "Absolute seat fore-and-aft acceleration (always 0)",
     ),
     (
-        "seat_az",
-        "m/s2",
+        ports::SEAT_AZ.name,
+        ports::SEAT_AZ.unit,
         "Absolute seat vertical acceleration (without g; feeds through from seat_Fz)",
     ),
     (
-        "seat_pitch_acc",
-        "rad/s2",
+        ports::SEAT_PITCH_ACC.name,
+        ports::SEAT_PITCH_ACC.unit,
         "Seat pitch acceleration (always 0)",
     ),
     (
@@ -189,27 +202,26 @@ impl QuarterCarSeat {
     }
 }
 
+/// The enumeration types the variables use.
+const ENUM_TYPES: &[&EnumType] = &[&ROAD_MODE, &ROAD_CLASS];
+
 impl Model for QuarterCarSeat {
     type Vars = QuarterCarVars;
 
-    const INFO: ModelInfo = ModelInfo {
-        model_identifier: "QuarterCarSeat",
-        description: "Quarter car (unsprung mass on the tyre, sprung cab floor on the \
+    const INFO: ModelInfo = seatvib_fmu_shared::model_info(
+        "QuarterCarSeat",
+        "Quarter car (unsprung mass on the tyre, sprung cab floor on the \
                       suspension, seat frame on a seat suspension) on a built-in road (ISO \
                       8608 class A-H, sine, half-cosine bump or external input): the \
                       occupant's seat load in, the seat motion out (seatvib seat port). \
                       Linear, exact stepping.",
-        version: env!("CARGO_PKG_VERSION"),
-        author: "seatvib developers",
-        license: "MIT OR Apache-2.0",
-        copyright: "seatvib developers",
-        default_experiment: DefaultExperiment {
+        DefaultExperiment {
             start_time: 0.0,
             stop_time: 30.0,
             step_size: 1e-3,
         },
-        enum_types: &[&ROAD_MODE, &ROAD_CLASS],
-    };
+        ENUM_TYPES,
+    );
 
     const CAPABILITIES: Capabilities = Capabilities {
         model_exchange: true,
@@ -294,23 +306,23 @@ impl Model for QuarterCarSeat {
         let vehicle_params = t.add_all(QUARTER_CAR_PARAMETERS.iter().map(parameter));
         let road_params = t.add_all(ROAD_PARAMETERS.iter().map(parameter));
         let seat_fx = t.add(Var::input(
-            "seat_Fx",
+            ports::SEAT_FX.name,
             0.0,
-            Some("N"),
+            Some(ports::SEAT_FX.unit),
             "Occupant's fore-and-aft load on the seat (plant output seat_Fx); accepted, not \
              used: a quarter car has no fore-and-aft freedom",
         ));
         let seat_fz = t.add(Var::input(
-            "seat_Fz",
+            ports::SEAT_FZ.name,
             0.0,
-            Some("N"),
+            Some(ports::SEAT_FZ.unit),
             "Occupant's dynamic vertical load on the seat along +Z (plant output seat_Fz); \
              acts on the seat frame",
         ));
         let seat_my = t.add(Var::input(
-            "seat_My",
+            ports::SEAT_MY.name,
             0.0,
-            Some("N.m"),
+            Some(ports::SEAT_MY.unit),
             "Occupant's pitch moment on the seat (plant output seat_My); accepted, not used: \
              a quarter car has no pitch freedom",
         ));
@@ -426,28 +438,15 @@ impl Model for QuarterCarSeat {
     }
 
     fn save_state(&self, out: &mut Vec<u8>) {
-        for s in self.sim.state().iter() {
-            out.extend_from_slice(&s.to_le_bytes());
-        }
+        seatvib_fmu_shared::state::save_f64s(out, self.sim.state().iter());
     }
 
     fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let expected = 8 * QUARTER_CAR_STATES;
-        if bytes.len() != expected {
-            return Err(format!(
-                "quarter-car state must be {expected} bytes ({QUARTER_CAR_STATES} states, f64; \
-                 the time is the FMU's), got {}",
-                bytes.len()
-            ));
-        }
-        let mut numbers = [0.0; QUARTER_CAR_STATES];
-        for (i, chunk) in bytes.chunks_exact(8).enumerate() {
-            let value = f64::from_le_bytes(chunk.try_into().expect("8 bytes"));
-            if !value.is_finite() {
-                return Err(format!("quarter-car state entry {i} is not finite"));
-            }
-            numbers[i] = value;
-        }
+        let numbers: [f64; QUARTER_CAR_STATES] = seatvib_fmu_shared::state::load_f64s(
+            bytes,
+            "quarter-car",
+            &format!("{QUARTER_CAR_STATES} states, f64; the time is the FMU's"),
+        )?;
         let x = QuarterCarState::from_column_slice(&numbers);
         self.sim.set_state(x);
         Ok(())

@@ -9,96 +9,48 @@
 //! up. The fore-and-aft and pitch members are 0 / unused in a quarter car, but declared, so
 //! the port is the same for every vehicle.
 
-/// `(group name, OSP-IS type, members, axes)`: see `seatvib_model_description::GroupDecl`.
-pub const VARIABLE_GROUPS: &[(&str, &str, &[&str], &[&str])] = &[
-    (
-        "seat_port_x",
-        "LinearMechanicalPort",
-        &["seat_load_x", "seat_velocity_x"],
-        &[],
-    ),
-    ("seat_load_x", "Force", &["seat_Fx"], &["x"]),
-    ("seat_velocity_x", "LinearVelocity", &["seat_vx"], &["x"]),
-    (
-        "seat_port_z",
-        "LinearMechanicalPort",
-        &["seat_load_z", "seat_velocity_z"],
-        &[],
-    ),
-    ("seat_load_z", "Force", &["seat_Fz"], &["z"]),
-    ("seat_velocity_z", "LinearVelocity", &["seat_vz"], &["z"]),
-    (
-        "seat_pitch_port",
-        "AngularMechanicalPort",
-        &["seat_moment", "seat_pitch_velocity"],
-        &[],
-    ),
-    ("seat_moment", "Torque", &["seat_My"], &["y"]),
-    (
-        "seat_pitch_velocity",
-        "AngularVelocity",
-        &["seat_pitch_rate"],
-        &["y"],
-    ),
-    (
-        "seat_displacement_x",
-        "LinearDisplacement",
-        &["seat_x"],
-        &["x"],
-    ),
-    (
-        "seat_displacement_z",
-        "LinearDisplacement",
-        &["seat_z"],
-        &["z"],
-    ),
-    (
-        "seat_rotation",
-        "AngularDisplacement",
-        &["seat_pitch"],
-        &["y"],
-    ),
-    (
-        "seat_acceleration",
-        "LinearAcceleration",
-        &["seat_ax", "seat_az"],
-        &["x", "z"],
-    ),
-    (
-        "seat_pitch_acceleration",
-        "AngularAcceleration",
-        &["seat_pitch_acc"],
-        &["y"],
-    ),
-    // the vehicle's own motion and the road
-    (
-        "sprung_mass_displacement",
-        "LinearDisplacement",
-        &["sprung_z"],
-        &["z"],
-    ),
-    (
-        "sprung_mass_acceleration",
-        "LinearAcceleration",
-        &["sprung_az"],
-        &["z"],
-    ),
-    (
-        "unsprung_mass_displacement",
-        "LinearDisplacement",
-        &["unsprung_z"],
-        &["z"],
-    ),
-    (
-        "road_height",
-        "LinearDisplacement",
-        &["road_z_front"],
-        &["z"],
-    ),
-    (
-        "road_height_input",
-        "LinearDisplacement",
-        &["road_z"],
-        &["z"],
-    ),
+use seatvib_fmu_shared::ports::{
+    GroupDecl, SEAT_ACCELERATION_GROUPS, SEAT_DISPLACEMENT_GROUPS, SEAT_POWER_BOND_GROUPS,
+};
+
+/// `(group name, OSP-IS type, members, axes)`: see `seatvib_fmu_shared::ports::GroupDecl`; the
+/// seat-port, actuator-port and body-state groups are the shared ones of
+/// `seatvib_fmu_shared::ports`.
+pub const VARIABLE_GROUPS: &[GroupDecl] = seatvib_fmu_shared::variable_groups![
+    SEAT_POWER_BOND_GROUPS,
+    SEAT_DISPLACEMENT_GROUPS,
+    SEAT_ACCELERATION_GROUPS,
+    [
+        // the vehicle's own motion and the road
+        (
+            "sprung_mass_displacement",
+            "LinearDisplacement",
+            &["sprung_z"],
+            &["z"],
+        ),
+        (
+            "sprung_mass_acceleration",
+            "LinearAcceleration",
+            &["sprung_az"],
+            &["z"],
+        ),
+        (
+            "unsprung_mass_displacement",
+            "LinearDisplacement",
+            &["unsprung_z"],
+            &["z"],
+        ),
+        (
+            "road_height",
+            "LinearDisplacement",
+            &["road_z_front"],
+            &["z"],
+        ),
+        (
+            "road_height_input",
+            "LinearDisplacement",
+            &["road_z"],
+            &["z"],
+        ),
+    ],
 ];
