@@ -8,12 +8,11 @@
 # Both archives of an FMU hold the same shared library (one build, one ELF check): it exports
 # the fmi2* and the fmi3* functions.
 #
-# Also the test-only FMU tests/power-bond-vehicle (not shipped, not in fmus.txt) into
-# build/test-fmus/PowerBondVehicle.fmu (build/test-fmus-native/ with --native), packaged by its
-# own example (cargo run -p power-bond-vehicle --example package).
-#
 # The FMUs are those of modelDescription/fmus.txt (the one list), read through
-# `seatvib-fmu list --crates`.
+# `seatvib-fmu list --crates` (the shipped ones) and `seatvib-fmu list --crates --test` (the
+# test-only ones, e.g. tests/power-bond-vehicle: into build/test-fmus/<ID>.fmu, FMI 2.0 only,
+# build/test-fmus-native/ with --native). Each is packaged by its crate's own entry,
+# `cargo run -p <crate> --example package -- package ...` (the packager links no FMU).
 #
 # Shipped build (default): the FMU crates (each a cdylib) are built by cargo-zigbuild for the
 # target x86_64-unknown-linux-gnu.2.17, so the binaries run on glibc >= 2.17 (RHEL/CentOS 7 and
@@ -24,7 +23,7 @@
 # seatvib-model-description) zips modelDescription.xml (rendered from the crate's variable
 # table), binaries/linux64/<ModelIdentifier>.so and documentation/index.html, and
 # scripts/doc_plots.py (with .venv/bin/python) simulates each FMU with its default parameters and
-# adds documentation/reference_run.png, the plot index.html shows. `seatvib-fmu package` also
+# adds documentation/reference_run.png, the plot index.html shows. The entry also
 # writes the FMU's OSP-IS variable groups next to it, build/fmus/<ModelIdentifier>_OspModelDescription.xml
 # (where libcosim looks for it; the committed copy is modelDescription/<ID>_OspModelDescription.xml).
 # build/ is git-ignored.
@@ -61,19 +60,27 @@ if [ -n "${SOURCE_DATE_EPOCH:-}" ]; then
     export SOURCE_DATE_EPOCH
 fi
 
-# The packager (a host tool, dev profile: the same artefacts as `cargo test` builds) and the
-# list of FMUs.
+# The list tool (a host tool, dev profile: the same artefacts as `cargo test` builds) and the
+# lists of FMUs: shipped and test-only.
 cargo build --quiet -p seatvib-model-description --bin seatvib-fmu
 fmu_tool="$target_dir/debug/seatvib-fmu"
 mapfile -t entries < <("$fmu_tool" list --crates)
+mapfile -t test_entries < <("$fmu_tool" list --crates --test)
 if [ "${#entries[@]}" -eq 0 ]; then
     echo "build_fmus: seatvib-fmu list --crates printed no FMU" >&2
     exit 1
 fi
 build_args=()
-for entry in "${entries[@]}"; do
+for entry in "${entries[@]}" "${test_entries[@]}"; do
     build_args+=(-p "${entry#* }")
 done
+
+# The package entry of an FMU crate (dev profile, a host tool like the list tool).
+package_fmu() {
+    local crate="$1"
+    shift
+    cargo run --quiet -p "$crate" --example package -- package "$@"
+}
 
 if [ "$mode" = portable ]; then
     out="$root/build/fmus"
@@ -106,25 +113,23 @@ fmu3_files=()
 for entry in "${entries[@]}"; do
     id="${entry%% *}"
     crate="${entry#* }"
-    "$fmu_tool" package "$id" --lib "$lib_dir/lib${crate//-/_}.so" --out "$out"
+    package_fmu "$crate" --lib "$lib_dir/lib${crate//-/_}.so" --out "$out"
     fmu_files+=("$out/$id.fmu")
     # The FMI 3.0 archive of the same library (it exports the fmi2 and the fmi3 functions).
-    "$fmu_tool" package "$id" --fmi 3 --lib "$lib_dir/lib${crate//-/_}.so" --out "$out/fmi3"
+    package_fmu "$crate" --fmi 3 --lib "$lib_dir/lib${crate//-/_}.so" --out "$out/fmi3"
     fmu3_files+=("$out/fmi3/$id.fmu")
 done
 
-# The test-only vehicle: the same build (portable or native), packaged by its example.
-test_crate=power-bond-vehicle
+# The test-only FMUs: the same build (portable or native), FMI 2.0 archives only.
 if [ "$mode" = portable ]; then
     test_out="$root/build/test-fmus"
-    CARGO_ENCODED_RUSTFLAGS="$encoded" \
-        cargo zigbuild --quiet --release --target "$triple.$glibc" -p "$test_crate"
 else
     test_out="$root/build/test-fmus-native"
-    cargo build --quiet --release -p "$test_crate"
 fi
-cargo run --quiet -p "$test_crate" --example package -- \
-    --lib "$lib_dir/lib${test_crate//-/_}.so" --out "$test_out"
+for entry in "${test_entries[@]}"; do
+    crate="${entry#* }"
+    package_fmu "$crate" --lib "$lib_dir/lib${crate//-/_}.so" --out "$test_out"
+done
 
 if [ "$mode" = native ]; then
     exit 0

@@ -15,7 +15,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 shipped="$ROOT/build/fmus"
-mapfile -t ids < <(awk '!/^#/ && NF { print $1 }' modelDescription/fmus.txt)
+mapfile -t ids < <(awk '!/^#/ && $4 == "shipped" { print $1 }' modelDescription/fmus.txt)
 for id in "${ids[@]}"; do
     [ -f "$shipped/$id.fmu" ] || { echo "check_reproducible: $shipped/$id.fmu missing: run scripts/build_fmus.sh" >&2; exit 2; }
 done

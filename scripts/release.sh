@@ -29,7 +29,7 @@ cargo run --quiet -p seatvib-elf-check --bin fmu-elf-check -- build/fmus build/f
 
 rm -rf "$out"
 mkdir -p "$out/ssp" "$out/fmi3"
-mapfile -t ids < <(awk '!/^#/ && NF { print $1 }' modelDescription/fmus.txt)
+mapfile -t ids < <(awk '!/^#/ && $4 == "shipped" { print $1 }' modelDescription/fmus.txt)
 for id in "${ids[@]}"; do
     cp "build/fmus/$id.fmu" "build/fmus/${id}_OspModelDescription.xml" "$out/"
     cp "build/fmus/fmi3/$id.fmu" "$out/fmi3/"

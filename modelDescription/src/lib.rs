@@ -11,13 +11,16 @@
 //! - [`documentation`]: writes the self-contained `documentation/index.html`.
 //! - [`package`]: assembles the `.fmu` zip archive (model description, shared library,
 //!   documentation).
-//! - [`fmus`]: the list of FMUs this workspace ships (the one place to register a new FMU).
+//! - [`fmus`]: the list of this workspace's FMUs, shipped and test-only (`fmus.txt`, the one
+//!   place to register a new FMU).
+//! - [`entry`]: the package entry of one FMU crate (its `examples/package.rs` and
+//!   `tests/package.rs`): rendering, packaging and the committed-copy checks. The FMU crates
+//!   depend on this crate, never the reverse.
 //! - [`osp`]: writes the OSP-IS `<ID>_OspModelDescription.xml` (variable groups: ports,
 //!   forces, velocities, displacements) from an FMU crate's `osp::VARIABLE_GROUPS`, checked
 //!   against its variable table.
 //!
-//! The `seatvib-fmu` binary is a thin command-line front over these (`xml`, `update-xml`,
-//! `package`).
+//! The `seatvib-fmu` binary prints the list (`list`, `fmus-json`).
 //!
 //! What it is not for: it never reads XML (masters and checkers do that), knows nothing of the
 //! C API or the model math (see `seatvib-fmi` and the FMU crates).
@@ -26,6 +29,7 @@ use seatvib_fmi::Description;
 
 pub mod check;
 mod doc;
+pub mod entry;
 pub mod fmus;
 pub mod osp;
 pub mod package;

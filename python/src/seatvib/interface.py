@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import json
 from importlib import resources
-from pathlib import Path
 
 
 def _data(name: str) -> dict:
@@ -25,20 +24,10 @@ def _names(key: str) -> list[str]:
 
 
 def _shipped_fmus() -> list[tuple[str, str, str]]:
-    """(model identifier, cargo package, role) of every shipped FMU, from
-    modelDescription/fmus.txt: the one list of FMUs (the Rust packager and scripts/build_fmus.sh
-    read it too)."""
-    path = Path(__file__).resolve().parents[3] / "modelDescription" / "fmus.txt"
-    rows = []
-    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-        line = line.strip()
-        if not line or line.startswith("#"):
-            continue
-        fields = line.split()
-        if len(fields) != 3:
-            raise ValueError(f"{path}:{n}: expected '<ModelIdentifier> <cargo package> <role>'")
-        rows.append((fields[0], fields[1], fields[2]))
-    return rows
+    """(model identifier, cargo package, role) of every shipped FMU, from seatvib/data/fmus.json:
+    generated from modelDescription/fmus.txt, the one list of FMUs (the Rust packager and
+    scripts/build_fmus.sh read it too); the test-only FMUs of the list are left out."""
+    return [(f["id"], f["crate"], f["role"]) for f in _data("fmus.json")["fmus"] if f["shipped"]]
 
 
 SHIPPED = _shipped_fmus()

@@ -17,6 +17,8 @@ fn shipped_fmus_pass_the_elf_rules() {
         .lines()
         .map(str::trim)
         .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        // the shipped ones (the fourth field; `test` FMUs are not in build/fmus)
+        .filter(|l| l.split_whitespace().nth(3) == Some("shipped"))
         .filter_map(|l| l.split_whitespace().next())
         .collect();
     assert!(!ids.is_empty());
@@ -54,6 +56,8 @@ fn shipped_fmi3_fmus_pass_and_share_the_library() {
         .lines()
         .map(str::trim)
         .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        // the shipped ones (the fourth field; `test` FMUs are not in build/fmus)
+        .filter(|l| l.split_whitespace().nth(3) == Some("shipped"))
         .filter_map(|l| l.split_whitespace().next())
         .collect();
     let library = |path: &PathBuf, entry: &str| -> Vec<u8> {

@@ -1,6 +1,7 @@
 //! `PowerBondVehicle`: a test-only vehicle FMU of power-bond kind, written for the tests of the
-//! plant's `seat_input = velocity` mode (issue 14). Not shipped (not in
-//! modelDescription/fmus.txt); scripts/build_fmus.sh packages it into build/test-fmus/.
+//! plant's `seat_input = velocity` mode (issue 14). Not shipped (listed as `test` in
+//! modelDescription/fmus.txt); scripts/build_fmus.sh packages it into build/test-fmus/ with its
+//! package entry, like every FMU crate.
 //!
 //! A chassis mass on a suspension spring-damper to a wheel mass on a tyre spring to the road,
 //! with the port of a force/velocity (power-bond) vehicle: input `force`, outputs `velocity`

@@ -1,11 +1,11 @@
-//! `seatvib-fmu package --add-binary`: binaries of other platforms, built elsewhere, land in
+//! `cargo run -p plant-fmu --example package -- package --add-binary` (the package entry of
+//! `seatvib_model_description::entry`, run in-process here on the plant): binaries of other platforms, built elsewhere, land in
 //! `binaries/<platform>/<modelIdentifier>.<ext>` of the same archive, and nothing else changes
 //! (the modelDescription.xml keeps its bytes). Unknown platforms and files that are not a
 //! library of the platform are refused with a message.
 
 use std::io::Read as _;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 const ID: &str = "SeatedBody5DOF";
 
@@ -44,16 +44,34 @@ fn elf_lib(dir: &Path) -> PathBuf {
     path
 }
 
-fn package(out: &Path, extra: &[String]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_seatvib-fmu"))
-        .args(["package", ID, "--lib"])
-        .arg(elf_lib(out.parent().expect("out has a parent")))
-        .arg("--out")
-        .arg(out)
-        .args(extra)
-        .env("SOURCE_DATE_EPOCH", "1767225600")
-        .output()
-        .expect("run seatvib-fmu")
+/// The outcome of one `package` run: success, and the error message.
+struct Run {
+    ok: bool,
+    stderr: String,
+}
+
+fn package(out: &Path, extra: &[String]) -> Run {
+    let mut args = vec![
+        "package".to_string(),
+        "--lib".to_string(),
+        elf_lib(out.parent().expect("out has a parent"))
+            .display()
+            .to_string(),
+        "--out".to_string(),
+        out.display().to_string(),
+    ];
+    args.extend_from_slice(extra);
+    let fmu = seatvib_model_description::fmu!(plant_fmu);
+    match seatvib_model_description::entry::run_at(&fmu, &args, Some(1767225600)) {
+        Ok(()) => Run {
+            ok: true,
+            stderr: String::new(),
+        },
+        Err(e) => Run {
+            ok: false,
+            stderr: e,
+        },
+    }
 }
 
 /// (name, bytes) of every entry, in archive order.
@@ -82,21 +100,13 @@ fn other_platforms_go_into_their_folders_and_change_nothing_else() {
     std::fs::write(&mac, macho64()).unwrap();
 
     let out = package(&plain, &[]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(out.ok, "{}", out.stderr);
     let args: Vec<String> = [("win64", &win64), ("darwin64", &mac), ("win32", &win32)]
         .iter()
         .flat_map(|(p, f)| ["--add-binary".to_string(), format!("{p}={}", f.display())])
         .collect();
     let out = package(&multi, &args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(out.ok, "{}", out.stderr);
 
     let plain = entries(&plain.join(format!("{ID}.fmu")));
     let multi = entries(&multi.join(format!("{ID}.fmu")));
@@ -171,8 +181,8 @@ fn refuses_unknown_platforms_and_wrong_files() {
     for (spec, message) in cases {
         let out = dir.path().join("out");
         let run = package(&out, &["--add-binary".to_string(), spec.clone()]);
-        let stderr = String::from_utf8_lossy(&run.stderr);
-        assert!(!run.status.success(), "{spec}: accepted");
+        let stderr = &run.stderr;
+        assert!(!run.ok, "{spec}: accepted");
         assert!(
             stderr.contains(message),
             "{spec}: message {stderr:?} lacks {message:?}"
