@@ -1,6 +1,7 @@
 //! The augmented matrix exponential of the exact hold discretisations: the plant's zero-order
 //! hold (`seatvib_model::Zoh`) and the vehicles' zero/first-order hold
-//! (`seatvib_vehicle::discretise`) both call [`hold_exponential`].
+//! (`seatvib_vehicle::discretise`) both call [`hold_exponential`], and their caches evict by
+//! [`least_recently_used`].
 //!
 //! For `x' = A x + B u` over a step `h`, the exponential of
 //!
@@ -63,10 +64,29 @@ where
     Some(augmented.exp())
 }
 
+/// Index of the smallest use stamp of `last_used` (the first of equal ones; 0 if empty): the
+/// slot the discretisation caches of both crates evict when full.
+pub fn least_recently_used(last_used: &[u64]) -> usize {
+    let mut oldest = 0;
+    for (i, &t) in last_used.iter().enumerate() {
+        if t < last_used[oldest] {
+            oldest = i;
+        }
+    }
+    oldest
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use nalgebra::{Matrix1, Matrix2, Matrix2x1};
+
+    #[test]
+    fn least_recently_used_is_the_first_smallest_stamp() {
+        assert_eq!(least_recently_used(&[5, 2, 9, 2]), 1);
+        assert_eq!(least_recently_used(&[0; 8]), 0);
+        assert_eq!(least_recently_used(&[]), 0);
+    }
 
     #[test]
     fn scalar_system_matches_the_closed_form() {

@@ -194,13 +194,7 @@ where
     }
 
     fn least_recently_used(&self) -> usize {
-        let mut oldest = 0;
-        for (i, &t) in self.last_used.iter().enumerate() {
-            if t < self.last_used[oldest] {
-                oldest = i;
-            }
-        }
-        oldest
+        seatvib_augmented_exp::least_recently_used(&self.last_used)
     }
 }
 
