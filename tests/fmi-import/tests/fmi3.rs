@@ -8,7 +8,6 @@ use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet, ModelExchange};
 use fmi::traits::FmiImport;
 use fmi::EventFlags;
-use seatvib_model_description::fmus;
 
 const IDS: [&str; 4] = [
     "SeatedBody5DOF",
@@ -16,6 +15,17 @@ const IDS: [&str; 4] = [
     "QuarterCarSeat",
     "HalfCarSeat",
 ];
+
+/// The current variable table of one of [`IDS`] (its FMU crate's).
+fn lookup(id: &str) -> seatvib_fmi::Description {
+    match id {
+        "SeatedBody5DOF" => plant_fmu::description(),
+        "PolePlacementController" => controller_fmu::description(),
+        "QuarterCarSeat" => quarter_car_fmu::description(),
+        "HalfCarSeat" => half_car_fmu::description(),
+        other => panic!("{other}: not one of the FMUs of this test"),
+    }
+}
 
 fn import3(id: &str) -> Fmi3Import {
     let path = seatvib_fmi_import_tests::fmu3_path(id).unwrap_or_else(|e| panic!("{e}"));
@@ -25,7 +35,7 @@ fn import3(id: &str) -> Fmi3Import {
 
 /// The Real outputs of `id` (value references, the same in both standards).
 fn real_outputs(id: &str) -> Vec<u32> {
-    let (desc, _) = fmus::lookup(id).unwrap();
+    let desc = lookup(id);
     desc.variables
         .iter()
         .enumerate()
@@ -39,7 +49,7 @@ fn real_outputs(id: &str) -> Vec<u32> {
 
 /// The first continuous Real input and a small amplitude for it, if any.
 fn first_input(id: &str) -> Option<(u32, f64)> {
-    let (desc, _) = fmus::lookup(id).unwrap();
+    let desc = lookup(id);
     desc.variables
         .iter()
         .position(|v| {
@@ -66,7 +76,7 @@ fn description_as_the_importer_reads_it() {
         let md = import.model_description();
         assert_eq!(md.fmi_version, "3.0");
         assert_eq!(md.model_name, id);
-        let (desc, _) = fmus::lookup(id).unwrap();
+        let desc = lookup(id);
         assert_eq!(
             md.instantiation_token, desc.guid,
             "{id}: token = FMI 2.0 GUID"
@@ -150,7 +160,7 @@ fn co_simulation_steps_equal_fmi2() {
 #[test]
 fn model_exchange_evaluates_derivatives() {
     for id in IDS {
-        let (desc, _) = fmus::lookup(id).unwrap();
+        let desc = lookup(id);
         let import = import3(id);
         let mut me = import
             .instantiate_me("me3", false, false)

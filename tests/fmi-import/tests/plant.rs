@@ -61,7 +61,7 @@ fn archive_is_not_stale() {
     let key = "generationDateAndTime=\"";
     let at = archived.find(key).expect("generationDateAndTime") + key.len();
     let date = &archived[at..at + 20];
-    let (desc, _) = seatvib_model_description::fmus::lookup(ID).expect("registered FMU");
+    let desc = plant_fmu::description();
     let current = seatvib_model_description::render(&desc, date).expect("current table renders");
     assert!(
         archived == current,
