@@ -19,8 +19,8 @@
 # later, the manylinux2014 baseline); zig and cargo-zigbuild come pinned from scripts/setup.sh
 # (.venv). The libraries land in target/x86_64-unknown-linux-gnu/release/lib<crate>.so; their
 # rustc flags remap the checkout and the cargo registry paths (--remap-path-prefix), so no path
-# of this machine ends up in a binary. Then `seatvib-fmu package` (crate
-# seatvib-model-description) zips modelDescription.xml (rendered from the crate's variable
+# of this machine ends up in a binary. Then each FMU crate's package entry
+# (examples/package.rs over seatvib_model_description::entry) zips modelDescription.xml (rendered from the crate's variable
 # table), binaries/linux64/<ModelIdentifier>.so and documentation/index.html, and
 # scripts/doc_plots.py (with .venv/bin/python) simulates each FMU with its default parameters and
 # adds documentation/reference_run.png, the plot index.html shows. The entry also

@@ -75,7 +75,7 @@ pub fn documentation(desc: &Description, extra_html: &str) -> String {
 }
 
 /// The archive member, beside `index.html`, the page shows as its reference-run plot.
-/// `seatvib-fmu package` does not write it: `scripts/doc_plots.py` (run by
+/// The package entry ([`crate::entry`]) does not write it: `scripts/doc_plots.py` (run by
 /// `scripts/build_fmus.sh`) simulates each packaged FMU with its default parameters and adds
 /// `documentation/reference_run.png` to the archive.
 pub const REFERENCE_RUN_PNG: &str = "reference_run.png";

@@ -93,7 +93,7 @@ pub const OTHER_PLATFORMS: &[(&str, &str)] =
     &[("win64", "dll"), ("win32", "dll"), ("darwin64", "dylib")];
 
 /// A binary of another platform, built elsewhere, to add to the archive
-/// (`seatvib-fmu package ... --add-binary <platform>=<path>`).
+/// (`cargo run -p <fmu crate> --example package -- package ... --add-binary <platform>=<path>`).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct AddedBinary {
     /// FMI 2.0 platform folder: one of [`OTHER_PLATFORMS`].

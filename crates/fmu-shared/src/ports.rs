@@ -212,7 +212,7 @@ pub const BODY_STATE_GROUPS: [GroupDecl; 8] = [
     ("viscera_velocity", "LinearVelocity", &["s3_dot"], &[]),
 ];
 
-/// Total length of `parts` (for [`variable_groups!`]).
+/// Total length of `parts` (for [`crate::variable_groups!`]).
 pub const fn total_len(parts: &[&[GroupDecl]]) -> usize {
     let mut n = 0;
     let mut p = 0;
@@ -223,7 +223,7 @@ pub const fn total_len(parts: &[&[GroupDecl]]) -> usize {
     n
 }
 
-/// `parts` one after the other (for [`variable_groups!`]); `N` must be their total length.
+/// `parts` one after the other (for [`crate::variable_groups!`]); `N` must be their total length.
 pub const fn concat<const N: usize>(parts: &[&[GroupDecl]]) -> [GroupDecl; N] {
     let mut out: [GroupDecl; N] = [("", "", &[], &[]); N];
     let mut k = 0;
