@@ -14,6 +14,7 @@
 //! reported as `obs_pole_re/im`) and again on the first step of any other size; the last
 //! [`CACHE_SIZE`] designs are kept, so a step at a seen h allocates nothing.
 
+use seatvib_fmu_shared::ports;
 use std::sync::Arc;
 
 use nalgebra::{SVector, Vector3};
@@ -127,18 +128,18 @@ const NOISE_PARAMETERS: [(&str, &str, f64, &str); 11] = [
 /// (name, unit, description) of the accelerometer inputs.
 const ACC_INPUTS: [(&str, &str, &str); 3] = [
     (
-        "seat_ax",
-        "m/s2",
+        ports::SEAT_AX.name,
+        ports::SEAT_AX.unit,
         "Seat-pan fore-and-aft acceleration (observer mode; the vehicle's output seat_ax)",
     ),
     (
-        "seat_az",
-        "m/s2",
+        ports::SEAT_AZ.name,
+        ports::SEAT_AZ.unit,
         "Seat-pan vertical acceleration (observer mode; the vehicle's output seat_az)",
     ),
     (
-        "seat_pitch_acc",
-        "rad/s2",
+        ports::SEAT_PITCH_ACC.name,
+        ports::SEAT_PITCH_ACC.unit,
         "Seat-pan pitch acceleration (observer mode; the vehicle's output seat_pitch_acc)",
     ),
 ];
@@ -146,18 +147,18 @@ const ACC_INPUTS: [(&str, &str, &str); 3] = [
 /// (name, unit, description) of the load-cell inputs.
 const LOAD_INPUTS: [(&str, &str, &str); 3] = [
     (
-        "seat_Fx",
-        "N",
+        ports::SEAT_FX.name,
+        ports::SEAT_FX.unit,
         "Seat load cell, fore-and-aft (observer mode; the plant's output seat_Fx)",
     ),
     (
-        "seat_Fz",
-        "N",
+        ports::SEAT_FZ.name,
+        ports::SEAT_FZ.unit,
         "Seat load cell, vertical, dynamic part (observer mode; the plant's output seat_Fz)",
     ),
     (
-        "seat_My",
-        "N.m",
+        ports::SEAT_MY.name,
+        ports::SEAT_MY.unit,
         "Seat load cell, pitch moment (observer mode; the plant's output seat_My)",
     ),
 ];

@@ -19,9 +19,14 @@ use seatvib_model::{
 
 /// The integrated seat displacements: (name, unit, display unit, the input velocity).
 const INTEGRATED: [(&str, &str, &str, &str); N_SEAT_DISPLACEMENTS] = [
-    ("seat_x_integrated", "m", "mm", "seat_vx"),
-    ("seat_z_integrated", "m", "mm", "seat_vz"),
-    ("seat_pitch_integrated", "rad", "deg", "seat_pitch_rate"),
+    ("seat_x_integrated", "m", "mm", ports::SEAT_VX.name),
+    ("seat_z_integrated", "m", "mm", ports::SEAT_VZ.name),
+    (
+        "seat_pitch_integrated",
+        "rad",
+        "deg",
+        ports::SEAT_PITCH_RATE.name,
+    ),
 ];
 
 /// Number of continuous states in Model Exchange: the body's ten and the three integrated

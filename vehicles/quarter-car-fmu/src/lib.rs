@@ -337,10 +337,12 @@ impl Model for QuarterCarSeat {
         );
         let outputs = t.add_all(OUTPUTS.iter().map(|&(name, unit, description)| {
             let var = Var::output(name, Some(unit), description);
-            let var = match name {
-                "seat_az" => var.with_dependencies(&[seat_fz]),
-                "road_z_front" => var.with_dependencies(&[road_z]),
-                _ => var,
+            let var = if name == ports::SEAT_AZ.name {
+                var.with_dependencies(&[seat_fz])
+            } else if name == "road_z_front" {
+                var.with_dependencies(&[road_z])
+            } else {
+                var
             };
             match unit {
                 "m" => var.with_display_unit("mm"),
