@@ -10,6 +10,7 @@ use std::sync::{Arc, Mutex, PoisonError, Weak};
 
 use crate::ffi::{self, fmi2CallbackLogger, fmi2ComponentEnvironment};
 use crate::model::{Known, Model, Unknown};
+use crate::names::{Api, DerivativeCall, Names};
 use crate::vars::{Causality, Initial, VarType, Variability, Variable};
 
 /// Result of an FMI call.
@@ -78,6 +79,8 @@ pub struct Logger {
     instance_name: CString,
     logging_on: bool,
     categories: [bool; 4],
+    /// The standard whose names the messages use.
+    api: Api,
 }
 
 impl Logger {
@@ -94,12 +97,11 @@ impl Logger {
             instance_name: to_cstring(instance_name),
             logging_on,
             categories: [true; 4],
+            api: Api::Fmi2,
         }
     }
 
-    /// Wraps the master's FMI 3.0 `logMessage` callback (which may be absent). Messages are
-    /// written with the FMI 2.0 names of the shared layer and rewritten to the FMI 3.0 names
-    /// ([`crate::fmi3::fmi3_names`]) when emitted.
+    /// Wraps the master's FMI 3.0 `logMessage` callback (which may be absent).
     pub fn new_fmi3(
         callback: crate::fmi3::ffi::fmi3LogMessageCallback,
         environment: crate::fmi3::ffi::fmi3InstanceEnvironment,
@@ -112,7 +114,18 @@ impl Logger {
             instance_name: to_cstring(instance_name),
             logging_on,
             categories: [true; 4],
+            api: Api::Fmi3,
         }
+    }
+
+    /// The standard the instance was made through.
+    pub fn api(&self) -> Api {
+        self.api
+    }
+
+    /// That standard's function, argument and state names, for messages.
+    pub fn names(&self) -> &'static Names {
+        self.api.names()
     }
 
     fn has_callback(&self) -> bool {
@@ -150,7 +163,7 @@ impl Logger {
                 }
             }
             Callback::Fmi3(Some(callback)) => {
-                let message = to_cstring(&crate::fmi3::fmi3_names(message));
+                let message = to_cstring(message);
                 // SAFETY: the callback is the master's fmi3LogMessageCallback; both strings are
                 // valid NUL-terminated C strings that live across the call (FMI 3.0 passes the
                 // message as is, no format).
@@ -410,6 +423,11 @@ impl StateList {
         std::mem::take(&mut *self.list())
     }
 
+    /// True if `address` is one of this owner's states.
+    pub fn contains(&self, address: usize) -> bool {
+        self.list().contains(&address)
+    }
+
     /// True if both are the same owner's list.
     pub fn same_owner(&self, other: &StateList) -> bool {
         Arc::ptr_eq(&self.0, &other.0)
@@ -497,24 +515,26 @@ impl<M: Model> Instance<M> {
     #[cold]
     #[inline(never)]
     fn refuse_sequence(&self, function: &str, mask: u32) -> Status {
+        let names = self.log.names();
         if mask == 0 {
             self.log.error(&format!(
                 "{function}: not a function of {}: the instance '{}' was instantiated as {} \
-                 (fmuType in fmi2Instantiate)",
+                 ({})",
                 self.interface.name(),
                 self.name,
-                self.interface.name()
+                self.interface.name(),
+                names.instantiate_type
             ))
         } else if self.state == State::Fatal {
             self.log.error(&format!(
                 "{function}: illegal call sequence: the instance '{}' had a fatal error; only \
-                 fmi2FreeInstance is allowed",
-                self.name
+                 {} is allowed",
+                self.name, names.free_instance
             ))
         } else {
             self.log.error(&format!(
                 "{function}: illegal call sequence: not allowed in state {}",
-                self.state.name()
+                names.state(self.state)
             ))
         }
     }
@@ -536,7 +556,8 @@ impl<M: Model> Instance<M> {
                     None => {
                         let known: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
                         return self.log.error(&format!(
-                            "fmi2SetDebugLogging: unknown log category '{name}' (known: {})",
+                            "{}: unknown log category '{name}' (known: {})",
+                            self.log.names().set_debug_logging,
                             known.join(", ")
                         ));
                     }
@@ -550,16 +571,16 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2SetupExperiment`.
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Status {
+        let f = self.log.names().setup_experiment;
         if !start_time.is_finite() {
-            return self.log.error(&format!(
-                "fmi2SetupExperiment: startTime must be finite, got {start_time}"
-            ));
+            return self
+                .log
+                .error(&format!("{f}: startTime must be finite, got {start_time}"));
         }
         if let Some(stop) = stop_time {
             if !stop.is_finite() || stop < start_time {
                 return self.log.error(&format!(
-                    "fmi2SetupExperiment: stopTime {stop} must be finite and >= startTime \
-                     {start_time}"
+                    "{f}: stopTime {stop} must be finite and >= startTime {start_time}"
                 ));
             }
         }
@@ -635,7 +656,7 @@ impl<M: Model> Instance<M> {
     /// `fmi2ExitInitializationMode`: validates the parameters and builds the model. A refused
     /// parameter set leaves the instance in initialization mode, so the master can correct it.
     pub fn exit_initialization_mode(&mut self) -> Status {
-        if let Err(status) = self.ensure_model("fmi2ExitInitializationMode") {
+        if let Err(status) = self.ensure_model(self.log.names().exit_initialization_mode) {
             return status;
         }
         if self.interface == Interface::ModelExchange {
@@ -764,6 +785,7 @@ impl<M: Model> Instance<M> {
         // FMI 2.0 section 3.2.3, footnote 5: in continuous-time mode only continuous inputs
         // change; tunable parameters and discrete inputs wait for event mode.
         let continuous_time = self.state == State::ContinuousTimeMode;
+        let names = self.log.names();
         let settable = match var.causality {
             Causality::Input => !continuous_time || var.variability == Variability::Continuous,
             Causality::Parameter => match self.state {
@@ -777,16 +799,14 @@ impl<M: Model> Instance<M> {
         };
         if !settable {
             let why = match (var.causality, var.variability) {
-                (Causality::Input | Causality::Parameter, _) if continuous_time => {
-                    "in continuous-time mode only continuous inputs can be set: call \
-                     fmi2EnterEventMode first"
-                        .to_string()
-                }
-                (Causality::Parameter, Variability::Fixed) => {
-                    "it is a fixed parameter: set it before fmi2ExitInitializationMode (or call \
-                     fmi2Reset first)"
-                        .to_string()
-                }
+                (Causality::Input | Causality::Parameter, _) if continuous_time => format!(
+                    "in continuous-time mode only continuous inputs can be set: call {} first",
+                    names.enter_event_mode
+                ),
+                (Causality::Parameter, Variability::Fixed) => format!(
+                    "it is a fixed parameter: set it before {} (or call {} first)",
+                    names.exit_initialization_mode, names.reset
+                ),
                 (causality, _) => format!(
                     "its causality is {:?}: only inputs and parameters can be set",
                     causality
@@ -794,7 +814,7 @@ impl<M: Model> Instance<M> {
             };
             return Err(self.log.error(&format!(
                 "{function}: cannot set '{name}' in state {}: {why}",
-                self.state.name()
+                names.state(self.state)
             )));
         }
         if !value.is_finite() {
@@ -832,7 +852,22 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2Set{Real,Integer,Boolean}`: checks every value first, then sets all or nothing.
     pub fn set(&mut self, function: &str, kind: Kind, vrs: &[u32], values: &[f64]) -> Status {
-        for (&vr, &value) in vrs.iter().zip(values) {
+        let n = vrs.len().min(values.len());
+        self.set_with(function, kind, &vrs[..n], |i| values[i])
+    }
+
+    /// [`Instance::set`] with value `i` given by `value(i)` (called twice per value: once to
+    /// check, once to store), so that a converting setter needs no buffer.
+    #[inline]
+    pub(crate) fn set_with(
+        &mut self,
+        function: &str,
+        kind: Kind,
+        vrs: &[u32],
+        value: impl Fn(usize) -> f64,
+    ) -> Status {
+        for (i, &vr) in vrs.iter().enumerate() {
+            let value = value(i);
             let var = match self.check_vr(function, vr, kind) {
                 Ok(var) => var,
                 Err(status) => return status,
@@ -841,7 +876,8 @@ impl<M: Model> Instance<M> {
                 return status;
             }
         }
-        for (&vr, &value) in vrs.iter().zip(values) {
+        for (i, &vr) in vrs.iter().enumerate() {
+            let value = value(i);
             let index = vr as usize;
             if self.values[index] != value {
                 self.values[index] = value;
@@ -858,15 +894,17 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2DoStep`.
     pub fn do_step(&mut self, current_time: f64, step: f64) -> Status {
+        let names = self.log.names();
+        let f = names.do_step;
         if !step.is_finite() || step <= 0.0 {
             return self.log.error(&format!(
-                "fmi2DoStep: communicationStepSize must be finite and > 0, got {step}"
+                "{f}: communicationStepSize must be finite and > 0, got {step}"
             ));
         }
         let tolerance = 1e-9 * self.time.abs().max(1.0);
         if !current_time.is_finite() || (current_time - self.time).abs() > tolerance {
             return self.log.error(&format!(
-                "fmi2DoStep: currentCommunicationPoint {current_time} is not the FMU's time {} \
+                "{f}: currentCommunicationPoint {current_time} is not the FMU's time {} \
                  (tolerance {tolerance:e}); restore an FMU state to step from another time",
                 self.time
             ));
@@ -877,20 +915,21 @@ impl<M: Model> Instance<M> {
         let end = start + step;
         if !end.is_finite() {
             return self.log.error(&format!(
-                "fmi2DoStep: the step from {current_time} by {step} does not end at a finite time"
+                "{f}: the step from {current_time} by {step} does not end at a finite time"
             ));
         }
         if let Some(stop) = self.stop_time {
             if end > stop + 1e-9 * stop.abs().max(1.0) {
                 return self.log.error(&format!(
-                    "fmi2DoStep: the step to {end} goes past stopTime {stop} of fmi2SetupExperiment"
+                    "{f}: the step to {end} goes past stopTime {stop} of {}",
+                    names.setup_experiment
                 ));
             }
         }
         let Some(model) = self.model.as_mut() else {
             return self
                 .log
-                .error("fmi2DoStep: the model was not built (internal error)");
+                .error(&format!("{f}: the model was not built (internal error)"));
         };
         match model.do_step(&self.table.refs, &mut self.values, start, step) {
             Ok(()) => {
@@ -902,7 +941,7 @@ impl<M: Model> Instance<M> {
                 if let Some((name, value)) = self.non_finite_output() {
                     self.state = State::Error;
                     return self.log.error(&format!(
-                        "fmi2DoStep: step from t = {current_time} by {step} gives {value} for \
+                        "{f}: step from t = {current_time} by {step} gives {value} for \
                          '{name}' (inputs or parameters far outside the model's range?); the \
                          instance is in the Error state (restore an FMU state or reset)"
                     ));
@@ -912,7 +951,7 @@ impl<M: Model> Instance<M> {
             Err(message) => {
                 self.state = State::Error;
                 self.log.error(&format!(
-                    "fmi2DoStep: step from t = {current_time} by {step} failed: {message}; the \
+                    "{f}: step from t = {current_time} by {step} failed: {message}; the \
                      instance is in the Error state (restore an FMU state or reset)"
                 ))
             }
@@ -953,14 +992,16 @@ impl<M: Model> Instance<M> {
     pub fn restore(&mut self, snapshot: &Snapshot<M>) -> Status {
         if snapshot.guid_hash != self.table.guid_hash || snapshot.values.len() != self.values.len()
         {
-            return self
-                .log
-                .error("fmi2SetFMUstate: the FMU state belongs to another FMU; nothing restored");
+            return self.log.error(&format!(
+                "{}: the FMU state belongs to another FMU; nothing restored",
+                self.log.names().set_fmu_state
+            ));
         }
         if snapshot.interface != self.interface {
             return self.log.error(&format!(
-                "fmi2SetFMUstate: the FMU state was saved by a {} instance, this one is {}; \
+                "{}: the FMU state was saved by a {} instance, this one is {}; \
                  nothing restored",
+                self.log.names().set_fmu_state,
                 snapshot.interface.name(),
                 self.interface.name()
             ));
@@ -976,7 +1017,7 @@ impl<M: Model> Instance<M> {
         self.log.event(&format!(
             "FMU state restored: t = {}, state {}",
             self.time,
-            self.state.name()
+            self.log.names().state(self.state)
         ));
         Status::Ok
     }
@@ -1005,7 +1046,8 @@ impl<M: Model> Instance<M> {
             Ok(())
         } else {
             Err(self.log.error(&format!(
-                "{function}: nx is {n}, this FMU has {} continuous states",
+                "{function}: {} is {n}, this FMU has {} continuous states",
+                self.log.names().n_states,
                 self.table.n_states
             )))
         }
@@ -1015,7 +1057,8 @@ impl<M: Model> Instance<M> {
     pub fn set_time(&mut self, t: f64) -> Status {
         if !t.is_finite() {
             return self.log.error(&format!(
-                "fmi2SetTime: time must be finite, got {t}; nothing was set"
+                "{}: time must be finite, got {t}; nothing was set",
+                self.log.names().set_time
             ));
         }
         if t != self.time {
@@ -1027,7 +1070,7 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2SetContinuousStates`: all or nothing.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
-        let f = "fmi2SetContinuousStates";
+        let f = self.log.names().set_continuous_states;
         if let Err(status) = self.check_n_states(f, x.len()) {
             return status;
         }
@@ -1058,7 +1101,7 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2GetContinuousStates` (in initialization mode the model is built first).
     pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Status {
-        let f = "fmi2GetContinuousStates";
+        let f = self.log.names().get_continuous_states;
         if let Err(status) = self.check_n_states(f, x.len()) {
             return status;
         }
@@ -1077,7 +1120,7 @@ impl<M: Model> Instance<M> {
     /// `fmi2GetDerivatives`: the derivatives at the current time, states and inputs. Does not
     /// allocate.
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Status {
-        let f = "fmi2GetDerivatives";
+        let f = self.log.names().get_derivatives;
         if let Err(status) = self.check_n_states(f, dx.len()) {
             return status;
         }
@@ -1108,7 +1151,7 @@ impl<M: Model> Instance<M> {
     /// `fmi2GetNominalsOfContinuousStates`: 1 for every state (the states are perturbations
     /// from equilibrium of order one in SI units).
     pub fn get_nominals(&self, x: &mut [f64]) -> Status {
-        if let Err(status) = self.check_n_states("fmi2GetNominalsOfContinuousStates", x.len()) {
+        if let Err(status) = self.check_n_states(self.log.names().get_nominals, x.len()) {
             return status;
         }
         x.fill(1.0);
@@ -1118,10 +1161,15 @@ impl<M: Model> Instance<M> {
     /// `fmi2GetEventIndicators`: the model's indicators at the current time, states and
     /// inputs (in initialization mode the model is built first). Does not allocate.
     pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Status {
-        let f = "fmi2GetEventIndicators";
+        self.event_indicators_for(self.log.names().get_event_indicators, z)
+    }
+
+    /// The event indicators for `function` (`fmi3GetFloat64` reads them as a variable).
+    pub(crate) fn event_indicators_for(&mut self, f: &str, z: &mut [f64]) -> Status {
         if z.len() != self.table.n_event_indicators {
             return self.log.error(&format!(
-                "{f}: ni is {}, this FMU has {} event indicators (numberOfEventIndicators)",
+                "{f}: {} is {}, this FMU has {} event indicators (numberOfEventIndicators)",
+                self.log.names().n_event_indicators,
                 z.len(),
                 self.table.n_event_indicators
             ));
@@ -1160,12 +1208,13 @@ impl<M: Model> Instance<M> {
     /// (ME) continuous states. Anything else is refused with the offending reference.
     pub fn directional_derivative(
         &mut self,
+        call: &DerivativeCall,
         unknowns: &[u32],
         knowns: &[u32],
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Status {
-        let f = "fmi2GetDirectionalDerivative";
+        let f = call.function;
         let me = self.interface == Interface::ModelExchange;
         let mut known_kinds = [Known::Input(0); 64];
         if knowns.len() > known_kinds.len() {
@@ -1178,18 +1227,19 @@ impl<M: Model> Instance<M> {
         for (slot, &vr) in known_kinds.iter_mut().zip(knowns) {
             let vr = vr as usize;
             let Some(var) = self.table.vars.get(vr) else {
-                return self
-                    .log
-                    .error(&format!("{f}: unknown value reference {vr} in vKnown_ref"));
+                return self.log.error(&format!(
+                    "{f}: unknown value reference {vr} in {}",
+                    call.knowns
+                ));
             };
             *slot = match (self.table.state_index[vr], var.causality) {
                 (Some(i), _) if me => Known::State(i),
                 (_, Causality::Input) if var.var_type == VarType::Real => Known::Input(vr),
                 _ => {
                     return self.log.error(&format!(
-                        "{f}: '{}' (vKnown_ref {vr}) is not a known: the knowns are the Real \
-                         inputs{}",
+                        "{f}: '{}' ({} {vr}) is not a known: the knowns are the Real inputs{}",
                         var.name,
+                        call.knowns,
                         if me {
                             " and the continuous states"
                         } else {
@@ -1201,8 +1251,8 @@ impl<M: Model> Instance<M> {
         }
         if let Some(i) = dv_known.iter().position(|v| !v.is_finite()) {
             return self.log.error(&format!(
-                "{f}: dvKnown[{i}] is {}; must be finite",
-                dv_known[i]
+                "{f}: {}[{i}] is {}; must be finite",
+                call.seed, dv_known[i]
             ));
         }
         for &vr in unknowns {
@@ -1219,8 +1269,9 @@ impl<M: Model> Instance<M> {
                     .get(vr)
                     .map_or("?".into(), |v| v.name.to_string());
                 return self.log.error(&format!(
-                    "{f}: '{name}' (vUnknown_ref {vr}) is not an unknown of ModelStructure: the \
+                    "{f}: '{name}' ({} {vr}) is not an unknown of ModelStructure: the \
                      unknowns are the Real outputs{}",
+                    call.unknowns,
                     if me { " and the state derivatives" } else { "" }
                 ));
             }

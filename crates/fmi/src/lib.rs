@@ -1,6 +1,12 @@
 //! The FMI 2.0 and FMI 3.0 export layer of seatvib (Co-Simulation and Model Exchange).
 //!
-//! FMI 3.0 ([`fmi3`]) is a second C API over the same instances, checks and state machine.
+//! Laid out as the Reference-FMUs are (`fmi2Functions.c` and `fmi3Functions.c` over shared
+//! code): a core (the [`Model`] trait, the variable table of [`vars`], the instance and its
+//! checks in [`instance`], the state machine of [`machine`], FMU-state serialization in
+//! [`serial`], the shared C-side prologues and FMU-state handling in [`calls`], the names of
+//! each standard in [`names`]) with the two C APIs as sibling modules over it: [`fmi2`] and
+//! [`fmi3`]. Every message names the function the caller called, with that standard's
+//! argument names, chosen where the message is made.
 //!
 //! This is the only crate in the workspace with `extern "C"`, raw pointers and the FMI state
 //! machine. An FMU crate implements the small [`Model`] trait (its variable table and its model
@@ -31,11 +37,17 @@ pub use model::{
 };
 pub use vars::{Causality, EnumType, Initial, TableBuilder, VarType, Variability, Variable};
 
-pub mod export;
-pub mod ffi;
+pub mod calls;
+pub mod fmi2;
 pub mod fmi3;
 pub mod instance;
 pub mod machine;
+pub mod names;
 pub mod serial;
+
+/// The FMI 2.0 functions ([`fmi2::export`]), at their former path.
+pub use fmi2::export;
+/// The FMI 2.0 C types ([`fmi2::ffi`]), at their former path.
+pub use fmi2::ffi;
 
 pub use instance::{Status, LOG_CATEGORIES};

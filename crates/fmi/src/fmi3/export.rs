@@ -1,23 +1,24 @@
-//! The C side of FMI 3.0: generic implementations of the fmi3 functions, on the FMI 2.0
-//! layer's instance, checks and state machine.
+//! The FMI 3.0 C API (fmi3Functions.h): generic implementations of the fmi3 functions, thin
+//! wrappers over the shared core ([`crate::calls`], [`crate::instance`]) that pass FMI 3.0's
+//! function names and C types, beside [`crate::fmi2::export`].
 //!
 //! [`crate::export_fmu!`] instantiates these for one model as `#[no_mangle]` symbols beside
-//! the fmi2 ones. Functions with the same meaning as an FMI 2.0 function call its
-//! implementation in [`crate::export`] (same checks, same messages, rewritten to FMI 3.0
-//! names by the logger); the rest are here.
+//! the fmi2 ones. Functions with the same meaning in both standards share their body in
+//! [`crate::calls`]; every message is written with the FMI 3.0 names where it is made.
 
 use std::os::raw::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
 use super::ffi::*;
-use crate::export::{
-    self as x2, c_str, get_converted, interface_of, null_argument, set_converted, slice, slice_mut,
-    with_instance, CInteger,
+pub use crate::calls::StateArray;
+use crate::calls::{
+    self, c_str, get_converted, interface_of, null_argument, set_converted, CInteger, ValueCount,
 };
 use crate::instance::{Instance, Kind, Logger, Status, TableSlot};
 use crate::machine::{Function, Interface};
 use crate::model::Model;
+use crate::names::{FMI3_ADJOINT, FMI3_DIRECTIONAL};
 
 /// `fmi3GetVersion`.
 pub fn get_version() -> *const c_char {
@@ -105,7 +106,7 @@ pub unsafe fn instantiate<M: Model>(
             interface.name(),
             resources.as_deref().unwrap_or("(none)")
         ));
-        crate::export::Component::boxed(instance)
+        calls::Component::boxed(instance)
     }));
     result.unwrap_or(ptr::null_mut())
 }
@@ -173,7 +174,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(
 ) -> fmi3Status {
     let f = "fmi3EnterInitializationMode";
     unsafe {
-        with_instance::<M>(c, f, Function::EnterInitializationMode, |inst| {
+        calls::call::<M>(c, f, Function::EnterInitializationMode, |inst| {
             let status =
                 inst.setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time));
             if status != Status::Ok {
@@ -182,6 +183,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(
             inst.enter_initialization_mode()
         })
     }
+    .raw()
 }
 
 /// `fmi3EnterEventMode`: ME only (CS has no event mode here).
@@ -198,8 +200,41 @@ pub unsafe fn enter_event_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
                 "this FMU has no event mode in Co-Simulation (hasEventMode=\"false\")",
             );
         }
-        x2::enter_mode::<M>(c, f, Function::EnterEventMode)
+        calls::call::<M>(c, f, Function::EnterEventMode, |_| Status::Ok).raw()
     }
+}
+
+/// The FMI 3.0 functions without arguments beyond the instance, by name and state-machine
+/// entry, and what they do.
+macro_rules! plain_calls {
+    ($( $(#[$doc:meta])* $name:ident = $c_name:literal, $which:ident, |$inst:ident| $body:expr; )*) => {$(
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// FMI 3.0 argument contract.
+        pub unsafe fn $name<M: Model>(c: fmi3Instance) -> fmi3Status {
+            unsafe { calls::call::<M>(c, $c_name, Function::$which, |$inst: &mut Instance<M>| $body) }.raw()
+        }
+    )*};
+}
+
+plain_calls! {
+    /// `fmi3ExitInitializationMode`.
+    exit_initialization_mode = "fmi3ExitInitializationMode", ExitInitializationMode, |i| i.exit_initialization_mode();
+    /// `fmi3Terminate`.
+    terminate = "fmi3Terminate", Terminate, |i| i.terminate();
+    /// `fmi3Reset`.
+    reset = "fmi3Reset", Reset, |i| i.reset();
+    /// `fmi3EnterContinuousTimeMode` (ME).
+    enter_continuous_time_mode = "fmi3EnterContinuousTimeMode", EnterContinuousTimeMode, |_i| Status::Ok;
+}
+
+/// `fmi3FreeInstance`.
+///
+/// # Safety
+/// `c` is NULL or a live instance of model `M`; it is invalid afterwards.
+pub unsafe fn free_instance<M: Model>(c: fmi3Instance) {
+    unsafe { calls::free_instance::<M>(c) }
 }
 
 /// Refuses a function of the FMI 3.0 API this FMU does not support, with the reason.
@@ -207,29 +242,11 @@ pub unsafe fn enter_event_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
 /// # Safety
 /// FMI 3.0 argument contract.
 pub unsafe fn unsupported<M: Model>(c: fmi3Instance, function: &str, why: &str) -> fmi3Status {
-    unsafe { x2::unsupported::<M>(c, function, Function::Unsupported, why) }
+    unsafe { calls::unsupported::<M>(c, function, Function::Unsupported, why) }.raw()
 }
 
-/// Checks `nValues` against the number of scalar values the value references hold (every
-/// variable is a scalar: one each).
-fn check_n_values(
-    inst: &Instance<impl Model>,
-    f: &str,
-    n_vr: usize,
-    n_values: usize,
-) -> Result<(), Status> {
-    if n_values == n_vr {
-        Ok(())
-    } else {
-        Err(inst.log.error(&format!(
-            "{f}: nValues is {n_values}, the {n_vr} value references hold {n_vr} values \
-             (every variable of this FMU is a scalar)"
-        )))
-    }
-}
-
-/// `fmi3GetFloat64`: table variables through the shared getter; `time` and
-/// `event_indicators` ([`super::Fmi3Extras`]) here.
+/// `fmi3GetFloat64`: table variables through the shared getter; `time`, `event_indicators`
+/// and the arrays ([`super::Fmi3Extras`]) here.
 ///
 /// # Safety
 /// FMI 3.0 argument contract.
@@ -241,64 +258,57 @@ pub unsafe fn get_float64<M: Model>(
     n_values: usize,
 ) -> fmi3Status {
     let f = "fmi3GetFloat64";
+    let count = ValueCount::Declared(n_values);
     unsafe {
-        with_instance::<M>(c, f, Function::Get, |inst| {
-            let Some(vrs) = slice(vr, nvr) else {
-                return null_argument(inst, f, "valueReferences");
-            };
-            let n_table = inst.table.vars.len();
-            if vrs.iter().all(|&v| (v as usize) < n_table) {
-                // Only scalars of the table: the common case, no extra pass.
-                if let Err(status) = check_n_values(inst, f, nvr, n_values) {
-                    return status;
+        calls::access::<M, _>(
+            c,
+            f,
+            Function::Get,
+            vr,
+            nvr,
+            values,
+            count,
+            |inst, vrs, out| {
+                let n_table = inst.table.vars.len() as u32;
+                if vrs.iter().all(|&v| v < n_table) {
+                    // Only scalars of the table: the common case.
+                    return inst.get(f, Kind::Real, vrs, out);
                 }
-                let Some(out) = slice_mut(values, nvr) else {
-                    return null_argument(inst, f, "values");
-                };
-                return inst.get(f, Kind::Real, vrs, out);
-            }
-            let table = inst.table.clone();
-            let extras = &table.fmi3;
-            let needed: usize = vrs.iter().map(|&v| extras.size(v)).sum();
-            if n_values != needed {
-                return inst.log.error(&format!(
-                    "{f}: nValues is {n_values}, the {nvr} value references hold {needed} values"
-                ));
-            }
-            let Some(out) = slice_mut(values, n_values) else {
-                return null_argument(inst, f, "values");
-            };
-            let mut at = 0;
-            for &v in vrs {
-                let n = extras.size(v);
-                let slot = &mut out[at..at + n];
-                let status = if v == extras.time {
-                    slot[0] = inst.time();
-                    Status::Ok
-                } else if extras.event_indicators.is_some_and(|(ei, _)| ei == v) {
-                    inst.get_event_indicators(slot)
-                } else if let Some(a) = extras.array(v) {
-                    // The elements, one scalar get each (they are consecutive in the table).
-                    let mut status = Status::Ok;
-                    for (k, x) in slot.iter_mut().enumerate() {
-                        let element = (a.first + k) as u32;
-                        status = inst.get(f, Kind::Real, &[element], std::slice::from_mut(x));
-                        if status != Status::Ok {
-                            break;
+                let table = inst.table.clone();
+                let extras = &table.fmi3;
+                let mut at = 0;
+                for &v in vrs {
+                    let n = extras.size(v);
+                    let slot = &mut out[at..at + n];
+                    let status = if v == extras.time {
+                        slot[0] = inst.time();
+                        Status::Ok
+                    } else if extras.event_indicators.is_some_and(|(ei, _)| ei == v) {
+                        inst.event_indicators_for(f, slot)
+                    } else if let Some(a) = extras.array(v) {
+                        // The elements, one scalar get each (they are consecutive in the table).
+                        let mut status = Status::Ok;
+                        for (k, x) in slot.iter_mut().enumerate() {
+                            let element = (a.first + k) as u32;
+                            status = inst.get(f, Kind::Real, &[element], std::slice::from_mut(x));
+                            if status != Status::Ok {
+                                break;
+                            }
                         }
+                        status
+                    } else {
+                        inst.get(f, Kind::Real, &[v], slot)
+                    };
+                    if status != Status::Ok {
+                        return status;
                     }
-                    status
-                } else {
-                    inst.get(f, Kind::Real, &[v], slot)
-                };
-                if status != Status::Ok {
-                    return status;
+                    at += n;
                 }
-                at += n;
-            }
-            Status::Ok
-        })
+                Status::Ok
+            },
+        )
     }
+    .raw()
 }
 
 /// `fmi3SetFloat64`.
@@ -313,55 +323,48 @@ pub unsafe fn set_float64<M: Model>(
     n_values: usize,
 ) -> fmi3Status {
     let f = "fmi3SetFloat64";
+    let count = ValueCount::Declared(n_values);
     unsafe {
-        with_instance::<M>(c, f, Function::Set, |inst| {
-            let Some(vrs) = slice(vr, nvr) else {
-                return null_argument(inst, f, "valueReferences");
-            };
-            let n_table = inst.table.vars.len();
-            if vrs.iter().all(|&v| (v as usize) < n_table) {
-                if let Err(status) = check_n_values(inst, f, nvr, n_values) {
-                    return status;
+        calls::access::<M, _>(
+            c,
+            f,
+            Function::Set,
+            vr,
+            nvr,
+            values,
+            count,
+            |inst, vrs, values| {
+                let n_table = inst.table.vars.len() as u32;
+                if vrs.iter().all(|&v| v < n_table) {
+                    return inst.set(f, Kind::Real, vrs, values);
                 }
-                let Some(values) = slice(values, nvr) else {
-                    return null_argument(inst, f, "values");
-                };
-                return inst.set(f, Kind::Real, vrs, values);
-            }
-            // FMI 3.0-only value references: arrays expand to their elements (then all or
-            // nothing, as for scalars); `time` and `event_indicators` are not settable.
-            let table = inst.table.clone();
-            let extras = &table.fmi3;
-            let needed: usize = vrs.iter().map(|&v| extras.size(v)).sum();
-            if n_values != needed {
-                return inst.log.error(&format!(
-                    "{f}: nValues is {n_values}, the {nvr} value references hold {needed} values"
-                ));
-            }
-            let Some(values) = slice(values, n_values) else {
-                return null_argument(inst, f, "values");
-            };
-            let mut elements = Vec::with_capacity(n_values);
-            for &v in vrs {
-                if v == extras.time || extras.event_indicators.is_some_and(|(ei, _)| ei == v) {
-                    let name = if v == extras.time {
-                        super::TIME_NAME
-                    } else {
-                        super::EVENT_INDICATORS_NAME
-                    };
-                    return inst.log.error(&format!(
+                // FMI 3.0-only value references: arrays expand to their elements (then all or
+                // nothing, as for scalars); `time` and `event_indicators` are not settable.
+                let table = inst.table.clone();
+                let extras = &table.fmi3;
+                let mut elements = Vec::with_capacity(values.len());
+                for &v in vrs {
+                    if v == extras.time || extras.event_indicators.is_some_and(|(ei, _)| ei == v) {
+                        let name = if v == extras.time {
+                            super::TIME_NAME
+                        } else {
+                            super::EVENT_INDICATORS_NAME
+                        };
+                        return inst.log.error(&format!(
                         "{f}: cannot set '{name}' (value reference {v}): it is calculated by the \
                          FMU; nothing was set"
                     ));
+                    }
+                    match extras.array(v) {
+                        Some(a) => elements.extend((a.first..a.first + a.len()).map(|e| e as u32)),
+                        None => elements.push(v),
+                    }
                 }
-                match extras.array(v) {
-                    Some(a) => elements.extend((a.first..a.first + a.len()).map(|e| e as u32)),
-                    None => elements.push(v),
-                }
-            }
-            inst.set(f, Kind::Real, &elements, values)
-        })
+                inst.set(f, Kind::Real, &elements, values)
+            },
+        )
     }
+    .raw()
 }
 
 /// `fmi3GetInt32` (Integer variables), `fmi3GetInt64` (Enumerations), `fmi3GetBoolean`:
@@ -378,23 +381,23 @@ pub unsafe fn get_integers<M: Model, T: CInteger>(
     values: *mut T,
     n_values: usize,
 ) -> fmi3Status {
+    let count = ValueCount::Declared(n_values);
     unsafe {
-        with_instance::<M>(c, f, Function::Get, |inst| {
-            if let Err(status) = check_n_values(inst, f, nvr, n_values) {
-                return status;
-            }
-            let Some(vrs) = slice(vr, nvr) else {
-                return null_argument(inst, f, "valueReferences");
-            };
-            let Some(out) = slice_mut(values, nvr) else {
-                return null_argument(inst, f, "values");
-            };
-            get_converted(inst, f, kind, vrs, out)
-        })
+        calls::access::<M, _>(
+            c,
+            f,
+            Function::Get,
+            vr,
+            nvr,
+            values,
+            count,
+            |inst, vrs, out| get_converted(inst, f, kind, vrs, out),
+        )
     }
+    .raw()
 }
 
-/// `fmi3SetInt32`, `fmi3SetInt64`, `fmi3SetBoolean`: all or nothing.
+/// `fmi3SetInt32`, `fmi3SetInt64`, `fmi3SetBoolean`: all or nothing, no allocation.
 ///
 /// # Safety
 /// FMI 3.0 argument contract.
@@ -407,20 +410,14 @@ pub unsafe fn set_integers<M: Model, T: CInteger>(
     values: *const T,
     n_values: usize,
 ) -> fmi3Status {
+    let count = ValueCount::Declared(n_values);
+    let which = Function::SetDiscrete;
     unsafe {
-        with_instance::<M>(c, f, Function::SetDiscrete, |inst| {
-            if let Err(status) = check_n_values(inst, f, nvr, n_values) {
-                return status;
-            }
-            let Some(vrs) = slice(vr, nvr) else {
-                return null_argument(inst, f, "valueReferences");
-            };
-            let Some(values) = slice(values, nvr) else {
-                return null_argument(inst, f, "values");
-            };
+        calls::access::<M, _>(c, f, which, vr, nvr, values, count, |inst, vrs, values| {
             set_converted(inst, f, kind, vrs, values)
         })
     }
+    .raw()
 }
 
 /// The getters and setters of the types no variable of this FMU has (Float32, Int8, UInt8,
@@ -442,24 +439,27 @@ pub unsafe fn no_such_type<M: Model>(
     } else {
         Function::Get
     };
+    let what = format!(
+        "{type_name} variable (this FMU has none: its variables are Float64, Int32, Boolean and \
+         Enumeration)"
+    );
+    let unread = std::ptr::null::<u8>();
     unsafe {
-        with_instance::<M>(c, f, which, |inst| {
-            let Some(vrs) = slice(vr, nvr) else {
-                return null_argument(inst, f, "valueReferences");
-            };
-            match vrs.first() {
-                None => Status::Ok,
-                Some(vr) => inst.log.error(&format!(
-                    "{f}: value reference {vr} is not a {type_name} variable (this FMU has \
-                     none: its variables are Float64, Int32, Boolean and Enumeration)"
-                )),
-            }
-        })
+        calls::access::<M, _>(
+            c,
+            f,
+            which,
+            vr,
+            nvr,
+            unread,
+            ValueCount::Unread,
+            |inst, vrs, _| calls::no_such_type(inst, f, vrs, &what),
+        )
     }
+    .raw()
 }
 
-/// `fmi3GetDirectionalDerivative`: the FMI 2.0 implementation, after the seed and
-/// sensitivity sizes are checked against the (scalar) knowns and unknowns.
+/// `fmi3GetDirectionalDerivative`: `sensitivity = J seed` with the model's exact partials.
 ///
 /// # Safety
 /// FMI 3.0 argument contract.
@@ -475,33 +475,26 @@ pub unsafe fn get_directional_derivative<M: Model>(
     sensitivity: *mut fmi3Float64,
     n_sensitivity: usize,
 ) -> fmi3Status {
-    if n_seed != n_knowns || n_sensitivity != n_unknowns {
-        let f = "fmi3GetDirectionalDerivative";
-        return unsafe {
-            with_instance::<M>(c, f, Function::GetDirectionalDerivative, |inst| {
-                inst.log.error(&format!(
-                    "{f}: nSeed {n_seed} must equal nKnowns {n_knowns} and nSensitivity \
-                     {n_sensitivity} must equal nUnknowns {n_unknowns} (scalar variables)"
-                ))
-            })
-        };
-    }
+    let call = &FMI3_DIRECTIONAL;
     unsafe {
-        x2::get_directional_derivative::<M>(
+        calls::derivative::<M>(
             c,
+            call,
             unknowns,
             n_unknowns,
             knowns,
             n_knowns,
             seed,
+            n_seed,
             sensitivity,
+            n_sensitivity,
         )
     }
+    .raw()
 }
 
 /// `fmi3GetAdjointDerivative`: `sensitivity = J^T seed` with the same exact partials as the
-/// directional derivative (`sensitivity[j] = sum_i seed[i] d unknown_i / d known_j`), column by
-/// column of J.
+/// directional derivative, column by column of J.
 ///
 /// # Safety
 /// FMI 3.0 argument contract.
@@ -517,46 +510,131 @@ pub unsafe fn get_adjoint_derivative<M: Model>(
     sensitivity: *mut fmi3Float64,
     n_sensitivity: usize,
 ) -> fmi3Status {
-    let f = "fmi3GetAdjointDerivative";
-    if !M::CAPABILITIES.directional_derivatives {
-        return unsafe { unsupported::<M>(c, f, "providesAdjointDerivatives is false") };
-    }
+    let call = &FMI3_ADJOINT;
     unsafe {
-        with_instance::<M>(c, f, Function::GetDirectionalDerivative, |inst| {
-            if n_seed != n_unknowns || n_sensitivity != n_knowns {
-                return inst.log.error(&format!(
-                    "{f}: nSeed {n_seed} must equal nUnknowns {n_unknowns} and nSensitivity \
-                     {n_sensitivity} must equal nKnowns {n_knowns} (scalar variables)"
-                ));
-            }
-            let Some(unknowns) = slice(unknowns, n_unknowns) else {
-                return null_argument(inst, f, "unknowns");
-            };
-            let Some(knowns) = slice(knowns, n_knowns) else {
-                return null_argument(inst, f, "knowns");
-            };
-            let Some(seed) = slice(seed, n_seed) else {
-                return null_argument(inst, f, "seed");
-            };
-            let Some(sensitivity) = slice_mut(sensitivity, n_sensitivity) else {
-                return null_argument(inst, f, "sensitivity");
-            };
-            if let Some(i) = seed.iter().position(|v| !v.is_finite()) {
-                return inst
-                    .log
-                    .error(&format!("{f}: seed[{i}] is {}; must be finite", seed[i]));
-            }
-            let mut column = vec![0.0; unknowns.len()];
-            for (out, known) in sensitivity.iter_mut().zip(knowns.chunks(1)) {
-                let status = inst.directional_derivative(unknowns, known, &[1.0], &mut column);
-                if status != Status::Ok {
-                    return status;
-                }
-                *out = column.iter().zip(seed).map(|(j, s)| j * s).sum();
-            }
-            Status::Ok
-        })
+        calls::derivative::<M>(
+            c,
+            call,
+            unknowns,
+            n_unknowns,
+            knowns,
+            n_knowns,
+            seed,
+            n_seed,
+            sensitivity,
+            n_sensitivity,
+        )
     }
+    .raw()
+}
+
+/// `fmi3GetFMUState`: reuses `*state` when it is a state of this FMU.
+///
+/// # Safety
+/// FMI 3.0 argument contract.
+pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+    unsafe { calls::get_fmu_state::<M>(c, "fmi3GetFMUState", state) }.raw()
+}
+
+/// `fmi3SetFMUState`.
+///
+/// # Safety
+/// FMI 3.0 argument contract.
+pub unsafe fn set_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
+    unsafe { calls::set_fmu_state::<M>(c, "fmi3SetFMUState", state) }.raw()
+}
+
+/// `fmi3FreeFMUState`: accepts NULL and sets `*state = NULL`; a bare handle of this instance
+/// (fmusim 0.0.39) is freed with `fmi3Warning` ([`calls::free_fmu_state`]).
+///
+/// # Safety
+/// FMI 3.0 argument contract.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
+    unsafe { calls::free_fmu_state::<M>(c, "fmi3FreeFMUState", state) }.raw()
+}
+
+/// `fmi3SerializedFMUStateSize`.
+///
+/// # Safety
+/// FMI 3.0 argument contract.
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi3Instance,
+    state: fmi3FMUState,
+    size: *mut usize,
+) -> fmi3Status {
+    let f = "fmi3SerializedFMUStateSize";
+    unsafe { calls::serialized_fmu_state_size::<M>(c, f, state, size) }.raw()
+}
+
+/// `fmi3SerializeFMUState`.
+///
+/// # Safety
+/// FMI 3.0 argument contract.
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi3Instance,
+    state: fmi3FMUState,
+    serialized: *mut fmi3Byte,
+    size: usize,
+) -> fmi3Status {
+    let f = "fmi3SerializeFMUState";
+    unsafe { calls::serialize_fmu_state::<M>(c, f, state, serialized, size) }.raw()
+}
+
+/// `fmi3DeserializeFMUState`: reuses `*state` when it is a state of this FMU, else returns a
+/// new one.
+///
+/// # Safety
+/// FMI 3.0 argument contract.
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi3Instance,
+    serialized: *const fmi3Byte,
+    size: usize,
+    state: *mut fmi3FMUState,
+) -> fmi3Status {
+    let f = "fmi3DeserializeFMUState";
+    unsafe { calls::de_serialize_fmu_state::<M>(c, f, serialized, size, state) }.raw()
+}
+
+/// `fmi3SetTime` (ME).
+///
+/// # Safety
+/// FMI 3.0 argument contract.
+pub unsafe fn set_time<M: Model>(c: fmi3Instance, t: fmi3Float64) -> fmi3Status {
+    unsafe { calls::call::<M>(c, "fmi3SetTime", Function::SetTime, |inst| inst.set_time(t)) }.raw()
+}
+
+/// `fmi3SetContinuousStates(instance, continuousStates, nContinuousStates)` (ME).
+///
+/// # Safety
+/// FMI 3.0 argument contract.
+pub unsafe fn set_continuous_states<M: Model>(
+    c: fmi3Instance,
+    x: *const fmi3Float64,
+    nx: usize,
+) -> fmi3Status {
+    let f = "fmi3SetContinuousStates";
+    unsafe { calls::set_continuous_states::<M>(c, f, "continuousStates", x, nx) }.raw()
+}
+
+/// `fmi3GetContinuousStateDerivatives`, `fmi3GetContinuousStates`,
+/// `fmi3GetNominalsOfContinuousStates`, `fmi3GetEventIndicators` (ME).
+///
+/// # Safety
+/// FMI 3.0 argument contract.
+pub unsafe fn get_state_array<M: Model>(
+    c: fmi3Instance,
+    which: StateArray,
+    out: *mut fmi3Float64,
+    n: usize,
+) -> fmi3Status {
+    // fmi3Functions.h: derivatives[], continuousStates[], nominals[], eventIndicators[].
+    let (f, array) = match which {
+        StateArray::Derivatives => ("fmi3GetContinuousStateDerivatives", "derivatives"),
+        StateArray::States => ("fmi3GetContinuousStates", "continuousStates"),
+        StateArray::Nominals => ("fmi3GetNominalsOfContinuousStates", "nominals"),
+        StateArray::EventIndicators => ("fmi3GetEventIndicators", "eventIndicators"),
+    };
+    unsafe { calls::get_state_array::<M>(c, f, array, which, out, n) }.raw()
 }
 
 /// `fmi3UpdateDiscreteStates` (ME): the model updates its discrete state; no further
@@ -575,7 +653,7 @@ pub unsafe fn update_discrete_states<M: Model>(
 ) -> fmi3Status {
     let f = "fmi3UpdateDiscreteStates";
     unsafe {
-        with_instance::<M>(c, f, Function::NewDiscreteStates, |inst| {
+        calls::call::<M>(c, f, Function::NewDiscreteStates, |inst| {
             for (p, name) in [
                 (discrete_states_need_update, "discreteStatesNeedUpdate"),
                 (terminate_simulation, "terminateSimulation"),
@@ -600,6 +678,7 @@ pub unsafe fn update_discrete_states<M: Model>(
             status
         })
     }
+    .raw()
 }
 
 /// `fmi3CompletedIntegratorStep` (ME): never asks for an event or termination.
@@ -614,18 +693,15 @@ pub unsafe fn completed_integrator_step<M: Model>(
 ) -> fmi3Status {
     let f = "fmi3CompletedIntegratorStep";
     unsafe {
-        with_instance::<M>(c, f, Function::CompletedIntegratorStep, |inst| {
-            if enter_event_mode.is_null() {
-                return null_argument(inst, f, "enterEventMode");
-            }
-            if terminate_simulation.is_null() {
-                return null_argument(inst, f, "terminateSimulation");
-            }
-            *enter_event_mode = FMI3_FALSE;
-            *terminate_simulation = FMI3_FALSE;
-            Status::Ok
-        })
+        calls::completed_integrator_step::<M, fmi3Boolean>(
+            c,
+            f,
+            enter_event_mode,
+            terminate_simulation,
+            FMI3_FALSE,
+        )
     }
+    .raw()
 }
 
 /// The two ME size queries.
@@ -647,7 +723,7 @@ pub unsafe fn get_number_of<M: Model>(c: fmi3Instance, which: Count, n: *mut usi
         Count::EventIndicators => "fmi3GetNumberOfEventIndicators",
     };
     unsafe {
-        with_instance::<M>(c, f, Function::GetNumberOf, |inst| {
+        calls::call::<M>(c, f, Function::GetNumberOf, |inst| {
             if n.is_null() {
                 return null_argument(inst, f, "the count");
             }
@@ -658,6 +734,7 @@ pub unsafe fn get_number_of<M: Model>(c: fmi3Instance, which: Count, n: *mut usi
             Status::Ok
         })
     }
+    .raw()
 }
 
 /// `fmi3DoStep` (CS): the FMI 2.0 step; never needs event handling, never terminates or
@@ -679,7 +756,7 @@ pub unsafe fn do_step<M: Model>(
 ) -> fmi3Status {
     let f = "fmi3DoStep";
     unsafe {
-        with_instance::<M>(c, f, Function::DoStep, |inst| {
+        calls::call::<M>(c, f, Function::DoStep, |inst| {
             if event_handling_needed.is_null() {
                 return null_argument(inst, f, "eventHandlingNeeded");
             }
@@ -700,9 +777,10 @@ pub unsafe fn do_step<M: Model>(
             status
         })
     }
+    .raw()
 }
 
-/// `fmi3SetDebugLogging`: the FMI 2.0 implementation.
+/// `fmi3SetDebugLogging`.
 ///
 /// # Safety
 /// FMI 3.0 argument contract.
@@ -712,7 +790,8 @@ pub unsafe fn set_debug_logging<M: Model>(
     n_categories: usize,
     categories: *const fmi3String,
 ) -> fmi3Status {
-    unsafe { x2::set_debug_logging::<M>(c, i32::from(logging_on != 0), n_categories, categories) }
+    let f = "fmi3SetDebugLogging";
+    unsafe { calls::set_debug_logging::<M>(c, f, logging_on != 0, n_categories, categories) }.raw()
 }
 
 /// Defines the exported FMI 3.0 symbols, one per line (as [`crate::fmi2_symbols!`]).
@@ -726,7 +805,7 @@ macro_rules! fmi3_symbols {
 
 /// Every function of fmi3Functions.h: common, Model Exchange, Co-Simulation, and scheduled
 /// execution's `fmi3ActivateModelPartition` (refused: importers load every symbol). Expanded inside
-/// [`crate::export_fmu!`]'s `fmi3_exports` module, where `M`, `x3`, `x2`, `CAPS` and
+/// [`crate::export_fmu!`]'s `fmi3_exports` module, where `M`, `x3`, `CAPS` and
 /// `SHARED_TABLE` are defined.
 #[doc(hidden)]
 #[macro_export]
@@ -737,12 +816,12 @@ macro_rules! fmi3_all_symbols {
             fmi3InstantiateModelExchange(name: fmi3String, token: fmi3String, resources: fmi3String, _visible: fmi3Boolean, logging_on: fmi3Boolean, env: fmi3InstanceEnvironment, log: fmi3LogMessageCallback) -> fmi3Instance = x3::instantiate::<M>(&SHARED_TABLE, "fmi3InstantiateModelExchange", Interface::ModelExchange, name, token, resources, logging_on, env, log, None);
             fmi3InstantiateCoSimulation(name: fmi3String, token: fmi3String, resources: fmi3String, _visible: fmi3Boolean, logging_on: fmi3Boolean, event_mode_used: fmi3Boolean, _early_return_allowed: fmi3Boolean, _required: *const fmi3ValueReference, n_required: usize, env: fmi3InstanceEnvironment, log: fmi3LogMessageCallback, _update: fmi3IntermediateUpdateCallback) -> fmi3Instance = x3::instantiate::<M>(&SHARED_TABLE, "fmi3InstantiateCoSimulation", Interface::CoSimulation, name, token, resources, logging_on, env, log, x3::co_simulation_refusal(event_mode_used, n_required));
             fmi3InstantiateScheduledExecution(name: fmi3String, _token: fmi3String, _resources: fmi3String, _visible: fmi3Boolean, _logging_on: fmi3Boolean, env: fmi3InstanceEnvironment, log: fmi3LogMessageCallback, _clock: fmi3ClockUpdateCallback, _lock: fmi3LockPreemptionCallback, _unlock: fmi3UnlockPreemptionCallback) -> fmi3Instance = x3::instantiate_scheduled::<M>(name, env, log);
-            fmi3FreeInstance(c: fmi3Instance) -> () = x2::free_instance::<M>(c);
+            fmi3FreeInstance(c: fmi3Instance) -> () = x3::free_instance::<M>(c);
             fmi3EnterInitializationMode(c: fmi3Instance, tol_defined: fmi3Boolean, tol: fmi3Float64, start: fmi3Float64, stop_defined: fmi3Boolean, stop: fmi3Float64) -> fmi3Status = x3::enter_initialization_mode::<M>(c, tol_defined, tol, start, stop_defined, stop);
-            fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Status = x2::exit_initialization_mode::<M>(c);
+            fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Status = x3::exit_initialization_mode::<M>(c);
             fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status = x3::enter_event_mode::<M>(c);
-            fmi3Terminate(c: fmi3Instance) -> fmi3Status = x2::terminate::<M>(c);
-            fmi3Reset(c: fmi3Instance) -> fmi3Status = x2::reset::<M>(c);
+            fmi3Terminate(c: fmi3Instance) -> fmi3Status = x3::terminate::<M>(c);
+            fmi3Reset(c: fmi3Instance) -> fmi3Status = x3::reset::<M>(c);
             fmi3GetFloat64(c: fmi3Instance, vr: *const fmi3ValueReference, n: usize, v: *mut fmi3Float64, nv: usize) -> fmi3Status = x3::get_float64::<M>(c, vr, n, v, nv);
             fmi3SetFloat64(c: fmi3Instance, vr: *const fmi3ValueReference, n: usize, v: *const fmi3Float64, nv: usize) -> fmi3Status = x3::set_float64::<M>(c, vr, n, v, nv);
             fmi3GetInt32(c: fmi3Instance, vr: *const fmi3ValueReference, n: usize, v: *mut fmi3Int32, nv: usize) -> fmi3Status = x3::get_integers::<M, fmi3Int32>(c, "fmi3GetInt32", Kind::Int32, vr, n, v, nv);
@@ -773,12 +852,12 @@ macro_rules! fmi3_all_symbols {
             fmi3SetClock(c: fmi3Instance, vr: *const fmi3ValueReference, n: usize, _v: *const fmi3Clock) -> fmi3Status = x3::no_such_type::<M>(c, "fmi3SetClock", true, "Clock", vr, n);
             fmi3GetNumberOfVariableDependencies(c: fmi3Instance, _vr: fmi3ValueReference, _n: *mut usize) -> fmi3Status = x3::unsupported::<M>(c, "fmi3GetNumberOfVariableDependencies", "providesPerElementDependencies is false: the dependencies are in <ModelStructure>");
             fmi3GetVariableDependencies(c: fmi3Instance, _dependent: fmi3ValueReference, _ed: *mut usize, _independents: *mut fmi3ValueReference, _ei: *mut usize, _kinds: *mut fmi3DependencyKind, _n: usize) -> fmi3Status = x3::unsupported::<M>(c, "fmi3GetVariableDependencies", "providesPerElementDependencies is false: the dependencies are in <ModelStructure>");
-            fmi3GetFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status = x2::get_fmu_state::<M>(c, s);
-            fmi3SetFMUState(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status = x2::set_fmu_state::<M>(c, s);
-            fmi3FreeFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status = x2::free_fmu_state::<M>(c, s);
-            fmi3SerializedFMUStateSize(c: fmi3Instance, s: fmi3FMUState, size: *mut usize) -> fmi3Status = x2::serialized_fmu_state_size::<M>(c, s, size);
-            fmi3SerializeFMUState(c: fmi3Instance, s: fmi3FMUState, bytes: *mut fmi3Byte, size: usize) -> fmi3Status = x2::serialize_fmu_state::<M>(c, s, bytes as *mut std::os::raw::c_char, size);
-            fmi3DeserializeFMUState(c: fmi3Instance, bytes: *const fmi3Byte, size: usize, s: *mut fmi3FMUState) -> fmi3Status = x2::de_serialize_fmu_state::<M>(c, bytes as *const std::os::raw::c_char, size, s);
+            fmi3GetFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status = x3::get_fmu_state::<M>(c, s);
+            fmi3SetFMUState(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status = x3::set_fmu_state::<M>(c, s);
+            fmi3FreeFMUState(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status = x3::free_fmu_state::<M>(c, s);
+            fmi3SerializedFMUStateSize(c: fmi3Instance, s: fmi3FMUState, size: *mut usize) -> fmi3Status = x3::serialized_fmu_state_size::<M>(c, s, size);
+            fmi3SerializeFMUState(c: fmi3Instance, s: fmi3FMUState, bytes: *mut fmi3Byte, size: usize) -> fmi3Status = x3::serialize_fmu_state::<M>(c, s, bytes, size);
+            fmi3DeserializeFMUState(c: fmi3Instance, bytes: *const fmi3Byte, size: usize, s: *mut fmi3FMUState) -> fmi3Status = x3::deserialize_fmu_state::<M>(c, bytes, size, s);
             fmi3GetDirectionalDerivative(c: fmi3Instance, unknowns: *const fmi3ValueReference, n_unknowns: usize, knowns: *const fmi3ValueReference, n_knowns: usize, seed: *const fmi3Float64, n_seed: usize, sens: *mut fmi3Float64, n_sens: usize) -> fmi3Status = x3::get_directional_derivative::<M>(c, unknowns, n_unknowns, knowns, n_knowns, seed, n_seed, sens, n_sens);
             fmi3GetAdjointDerivative(c: fmi3Instance, unknowns: *const fmi3ValueReference, n_unknowns: usize, knowns: *const fmi3ValueReference, n_knowns: usize, seed: *const fmi3Float64, n_seed: usize, sens: *mut fmi3Float64, n_sens: usize) -> fmi3Status = x3::get_adjoint_derivative::<M>(c, unknowns, n_unknowns, knowns, n_knowns, seed, n_seed, sens, n_sens);
             fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status = x3::unsupported::<M>(c, "fmi3EnterConfigurationMode", "this FMU has no structural parameters");
@@ -794,14 +873,14 @@ macro_rules! fmi3_all_symbols {
             fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status = x3::unsupported::<M>(c, "fmi3EvaluateDiscreteStates", "this FMU has no clocks and no event mode in Co-Simulation");
             fmi3UpdateDiscreteStates(c: fmi3Instance, need: *mut fmi3Boolean, term: *mut fmi3Boolean, nominals: *mut fmi3Boolean, values: *mut fmi3Boolean, defined: *mut fmi3Boolean, next: *mut fmi3Float64) -> fmi3Status = x3::update_discrete_states::<M>(c, need, term, nominals, values, defined, next);
             // Model Exchange.
-            fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status = x2::enter_mode::<M>(c, "fmi3EnterContinuousTimeMode", Function::EnterContinuousTimeMode);
+            fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status = x3::enter_continuous_time_mode::<M>(c);
             fmi3CompletedIntegratorStep(c: fmi3Instance, no_prior: fmi3Boolean, enter: *mut fmi3Boolean, term: *mut fmi3Boolean) -> fmi3Status = x3::completed_integrator_step::<M>(c, no_prior, enter, term);
-            fmi3SetTime(c: fmi3Instance, t: fmi3Float64) -> fmi3Status = x2::set_time::<M>(c, t);
-            fmi3SetContinuousStates(c: fmi3Instance, xs: *const fmi3Float64, nx: usize) -> fmi3Status = x2::set_continuous_states::<M>(c, xs, nx);
-            fmi3GetContinuousStateDerivatives(c: fmi3Instance, dx: *mut fmi3Float64, nx: usize) -> fmi3Status = x2::get_state_array::<M>(c, x2::StateArray::Derivatives, dx, nx);
-            fmi3GetEventIndicators(c: fmi3Instance, z: *mut fmi3Float64, nz: usize) -> fmi3Status = x2::get_state_array::<M>(c, x2::StateArray::EventIndicators, z, nz);
-            fmi3GetContinuousStates(c: fmi3Instance, xs: *mut fmi3Float64, nx: usize) -> fmi3Status = x2::get_state_array::<M>(c, x2::StateArray::States, xs, nx);
-            fmi3GetNominalsOfContinuousStates(c: fmi3Instance, xn: *mut fmi3Float64, nx: usize) -> fmi3Status = x2::get_state_array::<M>(c, x2::StateArray::Nominals, xn, nx);
+            fmi3SetTime(c: fmi3Instance, t: fmi3Float64) -> fmi3Status = x3::set_time::<M>(c, t);
+            fmi3SetContinuousStates(c: fmi3Instance, xs: *const fmi3Float64, nx: usize) -> fmi3Status = x3::set_continuous_states::<M>(c, xs, nx);
+            fmi3GetContinuousStateDerivatives(c: fmi3Instance, dx: *mut fmi3Float64, nx: usize) -> fmi3Status = x3::get_state_array::<M>(c, x3::StateArray::Derivatives, dx, nx);
+            fmi3GetEventIndicators(c: fmi3Instance, z: *mut fmi3Float64, nz: usize) -> fmi3Status = x3::get_state_array::<M>(c, x3::StateArray::EventIndicators, z, nz);
+            fmi3GetContinuousStates(c: fmi3Instance, xs: *mut fmi3Float64, nx: usize) -> fmi3Status = x3::get_state_array::<M>(c, x3::StateArray::States, xs, nx);
+            fmi3GetNominalsOfContinuousStates(c: fmi3Instance, xn: *mut fmi3Float64, nx: usize) -> fmi3Status = x3::get_state_array::<M>(c, x3::StateArray::Nominals, xn, nx);
             fmi3GetNumberOfEventIndicators(c: fmi3Instance, n: *mut usize) -> fmi3Status = x3::get_number_of::<M>(c, x3::Count::EventIndicators, n);
             fmi3GetNumberOfContinuousStates(c: fmi3Instance, n: *mut usize) -> fmi3Status = x3::get_number_of::<M>(c, x3::Count::ContinuousStates, n);
             // Co-Simulation.

@@ -199,40 +199,8 @@ impl Fmi3Extras {
     }
 }
 
-/// FMI 2.0 names in the shared layer's messages and their FMI 3.0 names, most specific first
-/// (what is left is renamed `fmi2` -> `fmi3`, `FMUstate` -> `FMUState`).
-const RENAMES: &[(&str, &str)] = &[
-    ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
-    ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
-    ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
-    ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
-    ("fmi2GetReal", "fmi3GetFloat64"),
-    ("fmi2SetReal", "fmi3SetFloat64"),
-    ("fmi2Error", "fmi3Error"),
-    ("StepComplete", "StepMode"),
-    (
-        "fmuType in fmi2Instantiate",
-        "fmi3InstantiateCoSimulation or \
-fmi3InstantiateModelExchange",
-    ),
-];
-
-/// Rewrites a message of the shared layer (written with FMI 2.0 function names) to the FMI
-/// 3.0 names. Only called when a message is emitted, never on a successful hot path.
-pub fn fmi3_names(message: &str) -> String {
-    let mut out = message.to_owned();
-    for (old, new) in RENAMES {
-        if out.contains(old) {
-            out = out.replace(old, new);
-        }
-    }
-    out.replace("fmi2", "fmi3").replace("FMUstate", "FMUState")
-}
-
 #[cfg(test)]
 mod tests {
-    use super::fmi3_names;
-
     #[test]
     fn arrays_are_full_row_major_runs() {
         use super::{Fmi3Extras, Variable};
@@ -264,22 +232,5 @@ mod tests {
         assert_eq!(extras.size(11), 2);
         assert_eq!(extras.size(0), 1);
         assert_eq!(extras.array_of(4).map(|a| a.vr), Some(12));
-    }
-
-    #[test]
-    fn messages_use_fmi3_names() {
-        assert_eq!(
-            fmi3_names("fmi2GetDerivatives: nx is 3"),
-            "fmi3GetContinuousStateDerivatives: nx is 3"
-        );
-        assert_eq!(
-            fmi3_names("fmi2SetFMUstate: not allowed in state StepComplete"),
-            "fmi3SetFMUState: not allowed in state StepMode"
-        );
-        assert_eq!(
-            fmi3_names("fmi2DoStep: stopTime of fmi2SetupExperiment"),
-            "fmi3DoStep: stopTime of fmi3EnterInitializationMode"
-        );
-        assert_eq!(fmi3_names("50% done"), "50% done");
     }
 }
