@@ -484,6 +484,18 @@ fn handle_for_pointer<M: Model>(
     })
 }
 
+/// Checks a pointer-to-handle argument of Get and DeSerialize: not NULL, not a bare handle.
+fn pointer_to_handle<M: Model>(
+    inst: &Instance<M>,
+    f: &str,
+    state: *mut StateHandle,
+) -> Result<(), Status> {
+    if state.is_null() {
+        return Err(null_argument(inst, f, inst.log.names().fmu_state));
+    }
+    handle_for_pointer(inst, f, state).map_or(Ok(()), Err)
+}
+
 /// `fmi2GetFMUstate`, `fmi3GetFMUState`: reuses `*state` when it is a state of this FMU.
 ///
 /// # Safety
@@ -495,10 +507,7 @@ pub(crate) unsafe fn get_fmu_state<M: Model>(
 ) -> Status {
     unsafe {
         with_instance::<M>(c, f, Function::FmuState, |inst| {
-            if state.is_null() {
-                return null_argument(inst, f, inst.log.names().fmu_state);
-            }
-            if let Some(status) = handle_for_pointer(inst, f, state) {
+            if let Err(status) = pointer_to_handle(inst, f, state) {
                 return status;
             }
             if let Some(existing) = state_box::<M>(inst, *state) {
@@ -670,10 +679,7 @@ pub(crate) unsafe fn de_serialize_fmu_state<M: Model>(
 ) -> Status {
     unsafe {
         with_instance::<M>(c, f, Function::FmuState, |inst| {
-            if state.is_null() {
-                return null_argument(inst, f, inst.log.names().fmu_state);
-            }
-            if let Some(status) = handle_for_pointer(inst, f, state) {
+            if let Err(status) = pointer_to_handle(inst, f, state) {
                 return status;
             }
             let Some(bytes) = slice(serialized, size) else {

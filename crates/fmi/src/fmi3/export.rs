@@ -18,7 +18,7 @@ use crate::calls::{
 use crate::instance::{Instance, Kind, Logger, Status, TableSlot};
 use crate::machine::{Function, Interface};
 use crate::model::Model;
-use crate::names::{FMI3_ADJOINT, FMI3_DIRECTIONAL};
+pub use crate::names::{DerivativeCall, FMI3_ADJOINT, FMI3_DIRECTIONAL};
 
 /// `fmi3GetVersion`.
 pub fn get_version() -> *const c_char {
@@ -459,13 +459,16 @@ pub unsafe fn no_such_type<M: Model>(
     .raw()
 }
 
-/// `fmi3GetDirectionalDerivative`: `sensitivity = J seed` with the model's exact partials.
+/// `fmi3GetDirectionalDerivative` (`call` is [`FMI3_DIRECTIONAL`]: `sensitivity = J seed`)
+/// and `fmi3GetAdjointDerivative` ([`FMI3_ADJOINT`]: `sensitivity = J^T seed`), with the
+/// model's exact partials.
 ///
 /// # Safety
 /// FMI 3.0 argument contract.
 #[allow(clippy::too_many_arguments)]
-pub unsafe fn get_directional_derivative<M: Model>(
+pub unsafe fn get_derivative<M: Model>(
     c: fmi3Instance,
+    call: &DerivativeCall,
     unknowns: *const fmi3ValueReference,
     n_unknowns: usize,
     knowns: *const fmi3ValueReference,
@@ -475,42 +478,6 @@ pub unsafe fn get_directional_derivative<M: Model>(
     sensitivity: *mut fmi3Float64,
     n_sensitivity: usize,
 ) -> fmi3Status {
-    let call = &FMI3_DIRECTIONAL;
-    unsafe {
-        calls::derivative::<M>(
-            c,
-            call,
-            unknowns,
-            n_unknowns,
-            knowns,
-            n_knowns,
-            seed,
-            n_seed,
-            sensitivity,
-            n_sensitivity,
-        )
-    }
-    .raw()
-}
-
-/// `fmi3GetAdjointDerivative`: `sensitivity = J^T seed` with the same exact partials as the
-/// directional derivative, column by column of J.
-///
-/// # Safety
-/// FMI 3.0 argument contract.
-#[allow(clippy::too_many_arguments)]
-pub unsafe fn get_adjoint_derivative<M: Model>(
-    c: fmi3Instance,
-    unknowns: *const fmi3ValueReference,
-    n_unknowns: usize,
-    knowns: *const fmi3ValueReference,
-    n_knowns: usize,
-    seed: *const fmi3Float64,
-    n_seed: usize,
-    sensitivity: *mut fmi3Float64,
-    n_sensitivity: usize,
-) -> fmi3Status {
-    let call = &FMI3_ADJOINT;
     unsafe {
         calls::derivative::<M>(
             c,
@@ -858,8 +825,8 @@ macro_rules! fmi3_all_symbols {
             fmi3SerializedFMUStateSize(c: fmi3Instance, s: fmi3FMUState, size: *mut usize) -> fmi3Status = x3::serialized_fmu_state_size::<M>(c, s, size);
             fmi3SerializeFMUState(c: fmi3Instance, s: fmi3FMUState, bytes: *mut fmi3Byte, size: usize) -> fmi3Status = x3::serialize_fmu_state::<M>(c, s, bytes, size);
             fmi3DeserializeFMUState(c: fmi3Instance, bytes: *const fmi3Byte, size: usize, s: *mut fmi3FMUState) -> fmi3Status = x3::deserialize_fmu_state::<M>(c, bytes, size, s);
-            fmi3GetDirectionalDerivative(c: fmi3Instance, unknowns: *const fmi3ValueReference, n_unknowns: usize, knowns: *const fmi3ValueReference, n_knowns: usize, seed: *const fmi3Float64, n_seed: usize, sens: *mut fmi3Float64, n_sens: usize) -> fmi3Status = x3::get_directional_derivative::<M>(c, unknowns, n_unknowns, knowns, n_knowns, seed, n_seed, sens, n_sens);
-            fmi3GetAdjointDerivative(c: fmi3Instance, unknowns: *const fmi3ValueReference, n_unknowns: usize, knowns: *const fmi3ValueReference, n_knowns: usize, seed: *const fmi3Float64, n_seed: usize, sens: *mut fmi3Float64, n_sens: usize) -> fmi3Status = x3::get_adjoint_derivative::<M>(c, unknowns, n_unknowns, knowns, n_knowns, seed, n_seed, sens, n_sens);
+            fmi3GetDirectionalDerivative(c: fmi3Instance, unknowns: *const fmi3ValueReference, n_unknowns: usize, knowns: *const fmi3ValueReference, n_knowns: usize, seed: *const fmi3Float64, n_seed: usize, sens: *mut fmi3Float64, n_sens: usize) -> fmi3Status = x3::get_derivative::<M>(c, &x3::FMI3_DIRECTIONAL, unknowns, n_unknowns, knowns, n_knowns, seed, n_seed, sens, n_sens);
+            fmi3GetAdjointDerivative(c: fmi3Instance, unknowns: *const fmi3ValueReference, n_unknowns: usize, knowns: *const fmi3ValueReference, n_knowns: usize, seed: *const fmi3Float64, n_seed: usize, sens: *mut fmi3Float64, n_sens: usize) -> fmi3Status = x3::get_derivative::<M>(c, &x3::FMI3_ADJOINT, unknowns, n_unknowns, knowns, n_knowns, seed, n_seed, sens, n_sens);
             fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status = x3::unsupported::<M>(c, "fmi3EnterConfigurationMode", "this FMU has no structural parameters");
             fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status = x3::unsupported::<M>(c, "fmi3ExitConfigurationMode", "this FMU has no structural parameters");
             fmi3GetIntervalDecimal(c: fmi3Instance, _vr: *const fmi3ValueReference, _n: usize, _i: *mut fmi3Float64, _q: *mut fmi3IntervalQualifier) -> fmi3Status = x3::unsupported::<M>(c, "fmi3GetIntervalDecimal", "this FMU has no clocks");

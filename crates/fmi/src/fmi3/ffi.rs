@@ -56,8 +56,14 @@ pub type fmi3IntervalQualifier = std::os::raw::c_int;
 
 /// `fmi3OK`.
 pub const FMI3_OK: fmi3Status = 0;
+/// `fmi3Warning`.
+pub const FMI3_WARNING: fmi3Status = 1;
+/// `fmi3Discard`.
+pub const FMI3_DISCARD: fmi3Status = 2;
 /// `fmi3Error`.
 pub const FMI3_ERROR: fmi3Status = 3;
+/// `fmi3Fatal`.
+pub const FMI3_FATAL: fmi3Status = 4;
 
 /// `fmi3True`.
 pub const FMI3_TRUE: fmi3Boolean = 1;
