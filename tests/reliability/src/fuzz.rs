@@ -172,8 +172,10 @@ pub enum Hostile {
     ForeignStateFree(u8),
     /// One of this FMU's own live state handles passed where a pointer to a handle is expected
     /// (what fmusim 0.0.39 does in fmi2FreeFMUstate). `which`: 0 fmi2FreeFMUstate,
-    /// 1 fmi2GetFMUstate, 2 fmi2DeSerializeFMUstate. The FMU must refuse without reading
-    /// through it, and the state must stay usable.
+    /// 1 fmi2GetFMUstate, 2 fmi2DeSerializeFMUstate. fmi2FreeFMUstate frees a handle of the
+    /// instance it is called on with fmi2Warning (interoperability with fmusim) and refuses
+    /// another instance's; the others refuse without reading through it, and the state must
+    /// stay usable.
     HandleAsPointer { i: u8, slot: u8, which: u8 },
     /// A pointer to a (live) state handle passed where the handle is expected. `which`:
     /// 0 fmi2SetFMUstate, 1 fmi2SerializedFMUstateSize, 2 fmi2SerializeFMUstate.
@@ -3112,20 +3114,32 @@ impl Exec<'_, '_> {
     }
 
     /// A live state handle of this FMU passed with one level of indirection too few or too
-    /// many: always refused with fmi2Error, the state unchanged and still usable.
+    /// many: refused with fmi2Error, the state unchanged and still usable; except
+    /// fmi2FreeFMUstate with a bare handle of the instance it is called on (fmusim 0.0.39's
+    /// call), which frees that state and returns fmi2Warning.
     fn own_handle_misuse(&mut self, h: Hostile, i: u8, slot: u8, which: u8) -> Check {
         let Some(k) = self.pick(i) else {
             return Ok(());
         };
-        let Some(p) = self.slots[slot as usize % self.slots.len()]
-            .as_ref()
-            .map(|s| s.ptr)
-        else {
+        let slot = slot as usize % self.slots.len();
+        let Some((p, creator)) = self.slots[slot].as_ref().map(|s| (s.ptr, s.creator)) else {
             return Ok(());
         };
         let api = self.fmu.api;
         let st = self.live[k].model.st;
         let c = self.live[k].c;
+        // fmi2FreeFMUstate(c, handle) where it may be called frees a state of this instance
+        // with fmi2Warning (it owns the states it made or last reused); another instance's
+        // state is refused (EITHER: ownership moves with reuse, which the model tracks).
+        let free_allowed = if cell_in(self.live[k].model.me, F::FreeFmuState, st) == Cell::No
+            || !self.md.can_get_set_state
+        {
+            Allowed::ERROR
+        } else if creator == self.live[k].id {
+            Allowed::WARNING
+        } else {
+            Allowed::ERROR.or(Allowed::WARNING)
+        };
         let (f, status, what) = match (h, which % 3) {
             (Hostile::HandleAsPointer { .. }, 0) => (
                 F::FreeFmuState,
@@ -3190,7 +3204,16 @@ impl Exec<'_, '_> {
                 )
             }
         };
-        self.check(f, Some(k), st, status, Allowed::ERROR, what)?;
+        let allowed = if f == F::FreeFmuState {
+            free_allowed
+        } else {
+            Allowed::ERROR
+        };
+        self.check(f, Some(k), st, status, allowed, what)?;
+        if f == F::FreeFmuState && status == ffi::WARNING {
+            // Freed: the handle is gone.
+            self.slots[slot] = None;
+        }
         self.probe(k)
     }
 

@@ -281,6 +281,8 @@ impl Allowed {
     pub const EITHER: Allowed = Allowed(1 << ffi::OK | 1 << ffi::ERROR);
     /// Only `fmi2Discard`.
     pub const DISCARD: Allowed = Allowed(1 << ffi::DISCARD);
+    /// Only `fmi2Warning`.
+    pub const WARNING: Allowed = Allowed(1 << ffi::WARNING);
 
     /// Whether `status` is in the set.
     pub fn contains(self, status: ffi::Status) -> bool {

@@ -4,7 +4,7 @@
 
 use std::ptr;
 
-use seatvib_reliability::ffi::{FmuState, ERROR, MODEL_EXCHANGE, OK};
+use seatvib_reliability::ffi::{FmuState, ERROR, MODEL_EXCHANGE, OK, WARNING};
 use seatvib_reliability::fmu::Fmu;
 use seatvib_reliability::logger;
 use seatvib_reliability::md::{Causality, Initial, Ty, Variability};
@@ -333,11 +333,14 @@ fn huge_parameters_never_hang_a_step() {
 /// fmusim 0.0.39 (Reference-FMUs) calls `fmi2FreeFMUstate(c, state)` with the state handle
 /// itself instead of a pointer to it; the layer read `*FMUstate` through the handle and
 /// crashed (SIGSEGV). Every function taking `fmi2FMUstate*` must recognise a live handle
-/// passed there, and every function taking `fmi2FMUstate` must refuse a pointer that is not a
-/// live state (a pointer to a handle, a freed handle), all with fmi2Error and a message,
-/// leaving the state usable.
+/// passed there without reading through it: fmi2GetFMUstate and fmi2DeSerializeFMUstate
+/// refuse it with fmi2Error and a message, leaving the state usable; fmi2FreeFMUstate, where
+/// the argument is unambiguous (a handle of this instance cannot be a pointer to a handle
+/// variable), frees it and returns fmi2Warning, so that fmusim's two-part runs complete (issue
+/// 21; `fmusim_state_split.rs` replays fmusim's calls). Every function taking `fmi2FMUstate`
+/// must refuse a pointer that is not a live state (a pointer to a handle, a freed handle).
 #[test]
-fn state_handle_passed_as_a_pointer_to_one_is_refused() {
+fn state_handle_passed_as_a_pointer_to_one() {
     let _alone = seatvib_reliability::rss_exclusive();
     for fmu in fmus() {
         let api = &fmu.api;
@@ -355,7 +358,6 @@ fn state_handle_passed_as_a_pointer_to_one_is_refused() {
         // SAFETY: the misuse under test; the FMU must not read through `as_pointer`.
         let refused = unsafe {
             [
-                ("fmi2FreeFMUstate", (api.free_fmu_state)(inst.c, as_pointer)),
                 ("fmi2GetFMUstate", (api.get_fmu_state)(inst.c, as_pointer)),
                 (
                     "fmi2DeSerializeFMUstate",
@@ -399,19 +401,62 @@ fn state_handle_passed_as_a_pointer_to_one_is_refused() {
             );
         }
         assert_eq!(size, 0);
-        // The state survived every refusal: restore it, serialize it, free it properly.
+        // The state survived every refusal: restore it, serialize it.
         // SAFETY: live component and state.
         unsafe {
             assert_eq!((api.set_fmu_state)(inst.c, s), OK, "{}", fmu.id());
             assert_eq!((api.serialized_fmu_state_size)(inst.c, s, &mut size), OK);
             assert!(size > 0);
-            let freed = s;
-            assert_eq!((api.free_fmu_state)(inst.c, &mut s), OK);
-            assert!(s.is_null());
-            // A freed handle is not a state any more (checked by address, not read).
-            assert_eq!((api.set_fmu_state)(inst.c, freed), ERROR);
         }
+        // fmusim's free: the handle itself is freed, with a warning.
+        // SAFETY: the misuse under test (a live handle of this instance as FMUstate*).
+        unsafe {
+            assert_eq!(
+                (api.free_fmu_state)(inst.c, s as *mut FmuState),
+                WARNING,
+                "{}: fmi2FreeFMUstate with the handle itself",
+                fmu.id()
+            );
+            // Freed: not a state any more (checked by address, not read).
+            assert_eq!((api.set_fmu_state)(inst.c, s), ERROR);
+        }
+        // A proper free still sets the handle to NULL.
+        let mut t: FmuState = ptr::null_mut();
+        // SAFETY: live component; pointer to a NULL handle, then to the new handle.
+        unsafe {
+            assert_eq!((api.get_fmu_state)(inst.c, &mut t), OK);
+            assert_eq!((api.free_fmu_state)(inst.c, &mut t), OK);
+        }
+        assert!(t.is_null());
         inst.step(h, h).unwrap();
+        logger::clear();
+    }
+}
+
+/// A bare handle of another instance of the same FMU passed to fmi2FreeFMUstate is not this
+/// instance's to free: refused with fmi2Error, the state left usable by its owner.
+#[test]
+fn another_instances_handle_as_a_pointer_is_refused() {
+    let _alone = seatvib_reliability::rss_exclusive();
+    for fmu in fmus() {
+        let api = &fmu.api;
+        let mut a = fmu.instantiate("a", 6).unwrap();
+        let mut b = fmu.instantiate("b", 7).unwrap();
+        a.initialize(0.0).unwrap();
+        b.initialize(0.0).unwrap();
+        let mut s: FmuState = ptr::null_mut();
+        // SAFETY: live components; `s` is a's live state, misused as FMUstate* on b.
+        unsafe {
+            assert_eq!((api.get_fmu_state)(a.c, &mut s), OK);
+            assert_eq!(
+                (api.free_fmu_state)(b.c, s as *mut FmuState),
+                ERROR,
+                "{}",
+                fmu.id()
+            );
+            assert_eq!((api.set_fmu_state)(a.c, s), OK, "{}", fmu.id());
+            assert_eq!((api.free_fmu_state)(a.c, &mut s), OK);
+        }
         logger::clear();
     }
 }
