@@ -1,6 +1,6 @@
 //! The C side both APIs share: the component and FMU-state boxes, the one prologue every
-//! call goes through ([`with_instance`]: NULL and magic checks, `catch_unwind`, state
-//! machine), the one prologue of the typed getters and setters ([`access`]: value-reference
+//! call goes through (`with_instance`: NULL and magic checks, `catch_unwind`, state
+//! machine), the one prologue of the typed getters and setters (`access`: value-reference
 //! and value arrays, their sizes), and the functions whose meaning is the same in FMI 2.0 and
 //! FMI 3.0 (FMU state, directional derivatives, ME arrays, mode changes).
 //!

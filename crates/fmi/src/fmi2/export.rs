@@ -33,7 +33,7 @@ pub fn get_version() -> *const c_char {
 ///
 /// # Safety
 /// Arguments as the FMI 2.0 standard defines them (any may be NULL). `table` is the model
-/// type's one table registration (see [`export_fmu!`]).
+/// type's one table registration (see [`crate::export_fmu!`]).
 // The seven arguments of fmi2Instantiate, plus the model type's table registration.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate<M: Model>(
@@ -253,7 +253,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 }
 
 /// `fmi2FreeFMUstate`: accepts NULL and sets `*state = NULL`; a bare handle of this instance
-/// (fmusim 0.0.39) is freed with `fmi2Warning` ([`calls::free_fmu_state`]).
+/// (fmusim 0.0.39) is freed with `fmi2Warning` (`calls::free_fmu_state`).
 ///
 /// # Safety
 /// FMI 2.0 argument contract.

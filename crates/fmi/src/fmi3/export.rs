@@ -512,7 +512,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> f
 }
 
 /// `fmi3FreeFMUState`: accepts NULL and sets `*state = NULL`; a bare handle of this instance
-/// (fmusim 0.0.39) is freed with `fmi3Warning` ([`calls::free_fmu_state`]).
+/// (fmusim 0.0.39) is freed with `fmi3Warning` (`calls::free_fmu_state`).
 ///
 /// # Safety
 /// FMI 3.0 argument contract.
