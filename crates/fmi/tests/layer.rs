@@ -2,6 +2,8 @@
 //! parameter, a tunable, a Boolean and an enumeration, and an input that makes the model panic;
 //! and a relay with an event indicator and a discrete state (Model Exchange events).
 
+mod common;
+
 use std::cell::RefCell;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr;
@@ -9,8 +11,8 @@ use std::ptr;
 use seatvib_fmi::export as x;
 use seatvib_fmi::ffi::*;
 use seatvib_fmi::{
-    describe, Capabilities, DefaultExperiment, EnumType, Model, ModelInfo, TableBuilder, VarType,
-    Variability, Variable,
+    describe, Capabilities, EnumType, Model, ModelInfo, TableBuilder, VarType, Variability,
+    Variable,
 };
 
 static MODE: EnumType = EnumType {
@@ -37,18 +39,8 @@ struct ToyVars {
 impl Model for Toy {
     type Vars = ToyVars;
     const INFO: ModelInfo = ModelInfo {
-        model_identifier: "Toy",
-        description: "toy integrator",
-        version: "1",
-        author: "",
-        license: "",
-        copyright: "",
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            step_size: 0.1,
-        },
         enum_types: &[&MODE],
+        ..common::INFO
     };
 
     fn declare(t: &mut TableBuilder) -> ToyVars {
@@ -145,36 +137,7 @@ unsafe extern "C" fn logger(
 static TOY_TABLE: seatvib_fmi::instance::TableSlot<Toy> = seatvib_fmi::instance::TableSlot::new();
 
 fn callbacks() -> fmi2CallbackFunctions {
-    // SAFETY: on x86-64 and aarch64 Linux a non-variadic function with these fixed arguments
-    // is called correctly through the variadic pointer type (stable Rust cannot define a
-    // C-variadic function).
-    let logger: fmi2CallbackLogger = Some(unsafe {
-        std::mem::transmute::<
-            unsafe extern "C" fn(
-                *mut c_void,
-                *const c_char,
-                i32,
-                *const c_char,
-                *const c_char,
-                *const c_char,
-            ),
-            unsafe extern "C" fn(
-                *mut c_void,
-                *const c_char,
-                i32,
-                *const c_char,
-                *const c_char,
-                ...
-            ),
-        >(logger)
-    });
-    fmi2CallbackFunctions {
-        logger,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: ptr::null_mut(),
-    }
+    common::callbacks_with(logger)
 }
 
 fn last_log() -> String {

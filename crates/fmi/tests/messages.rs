@@ -6,6 +6,8 @@
 //! contain no "fmi3". Argument names are checked against fmi2Functions.h / fmi3Functions.h
 //! where a message quotes one.
 
+mod common;
+
 use std::cell::RefCell;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr;
@@ -13,8 +15,7 @@ use std::ptr;
 use seatvib_fmi::ffi::*;
 use seatvib_fmi::fmi3::ffi::*;
 use seatvib_fmi::{
-    Capabilities, DefaultExperiment, Known, Model, ModelInfo, TableBuilder, Unknown, VarType,
-    Variability, Variable,
+    Capabilities, Known, Model, ModelInfo, TableBuilder, Unknown, VarType, Variability, Variable,
 };
 
 /// x' = -k x + u, y = x + u; `nx` is a parameter (value reference 7, not a known).
@@ -37,16 +38,7 @@ impl Model for Msg {
     const INFO: ModelInfo = ModelInfo {
         model_identifier: "Msg",
         description: "toy for messages",
-        version: "1",
-        author: "",
-        license: "",
-        copyright: "",
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            step_size: 0.1,
-        },
-        enum_types: &[],
+        ..common::INFO
     };
     const CAPABILITIES: Capabilities = Capabilities {
         model_exchange: true,
@@ -722,35 +714,7 @@ fn every_fmi3_refusal_names_the_fmi3_function() {
 }
 
 fn fmi2_instance(kind: fmi2Type) -> fmi2Component {
-    // SAFETY: on x86-64 and aarch64 Linux a non-variadic function with these fixed arguments
-    // is called correctly through the variadic pointer type.
-    let logger: fmi2CallbackLogger = Some(unsafe {
-        std::mem::transmute::<
-            unsafe extern "C" fn(
-                *mut c_void,
-                *const c_char,
-                i32,
-                *const c_char,
-                *const c_char,
-                *const c_char,
-            ),
-            unsafe extern "C" fn(
-                *mut c_void,
-                *const c_char,
-                i32,
-                *const c_char,
-                *const c_char,
-                ...
-            ),
-        >(log2)
-    });
-    let callbacks = fmi2CallbackFunctions {
-        logger,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: ptr::null_mut(),
-    };
+    let callbacks = common::callbacks_with(log2);
     let name = CString::new("msg").unwrap();
     let token = token();
     let c = unsafe {
