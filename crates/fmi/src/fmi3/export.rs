@@ -245,6 +245,13 @@ pub unsafe fn unsupported<M: Model>(c: fmi3Instance, function: &str, why: &str) 
     unsafe { calls::unsupported::<M>(c, function, Function::Unsupported, why) }.raw()
 }
 
+/// True if every value reference is a scalar of the table (no FMI 3.0-only variable): the
+/// common case of the Float64 getter and setter, one value per reference.
+fn table_scalars(inst: &Instance<impl Model>, vrs: &[u32]) -> bool {
+    let n_table = inst.table.vars.len() as u32;
+    vrs.iter().all(|&v| v < n_table)
+}
+
 /// `fmi3GetFloat64`: table variables through the shared getter; `time`, `event_indicators`
 /// and the arrays ([`super::Fmi3Extras`]) here.
 ///
@@ -259,56 +266,44 @@ pub unsafe fn get_float64<M: Model>(
 ) -> fmi3Status {
     let f = "fmi3GetFloat64";
     let count = ValueCount::Declared(n_values);
-    unsafe {
-        calls::access::<M, _>(
-            c,
-            f,
-            Function::Get,
-            vr,
-            nvr,
-            values,
-            count,
-            |inst, vrs, out| {
-                let n_table = inst.table.vars.len() as u32;
-                if vrs.iter().all(|&v| v < n_table) {
-                    // Only scalars of the table: the common case.
-                    return inst.get(f, Kind::Real, vrs, out);
-                }
-                let table = inst.table.clone();
-                let extras = &table.fmi3;
-                let mut at = 0;
-                for &v in vrs {
-                    let n = extras.size(v);
-                    let slot = &mut out[at..at + n];
-                    let status = if v == extras.time {
-                        slot[0] = inst.time();
-                        Status::Ok
-                    } else if extras.event_indicators.is_some_and(|(ei, _)| ei == v) {
-                        inst.event_indicators_for(f, slot)
-                    } else if let Some(a) = extras.array(v) {
-                        // The elements, one scalar get each (they are consecutive in the table).
-                        let mut status = Status::Ok;
-                        for (k, x) in slot.iter_mut().enumerate() {
-                            let element = (a.first + k) as u32;
-                            status = inst.get(f, Kind::Real, &[element], std::slice::from_mut(x));
-                            if status != Status::Ok {
-                                break;
-                            }
-                        }
-                        status
-                    } else {
-                        inst.get(f, Kind::Real, &[v], slot)
-                    };
-                    if status != Status::Ok {
-                        return status;
-                    }
-                    at += n;
-                }
+    let body = |inst: &mut Instance<M>, vrs: &[u32], out: &mut [f64]| {
+        if table_scalars(inst, vrs) {
+            // Only scalars of the table: the common case.
+            return inst.get(f, Kind::Real, vrs, out);
+        }
+        let table = inst.table.clone();
+        let extras = &table.fmi3;
+        let mut at = 0;
+        for &v in vrs {
+            let n = extras.size(v);
+            let slot = &mut out[at..at + n];
+            let status = if v == extras.time {
+                slot[0] = inst.time();
                 Status::Ok
-            },
-        )
-    }
-    .raw()
+            } else if extras.event_indicators.is_some_and(|(ei, _)| ei == v) {
+                inst.event_indicators_for(f, slot)
+            } else if let Some(a) = extras.array(v) {
+                // The elements, one scalar get each (they are consecutive in the table).
+                let mut status = Status::Ok;
+                for (k, x) in slot.iter_mut().enumerate() {
+                    let element = (a.first + k) as u32;
+                    status = inst.get(f, Kind::Real, &[element], std::slice::from_mut(x));
+                    if status != Status::Ok {
+                        break;
+                    }
+                }
+                status
+            } else {
+                inst.get(f, Kind::Real, &[v], slot)
+            };
+            if status != Status::Ok {
+                return status;
+            }
+            at += n;
+        }
+        Status::Ok
+    };
+    unsafe { calls::access::<M, _>(c, f, Function::Get, vr, nvr, values, count, body) }.raw()
 }
 
 /// `fmi3SetFloat64`.
@@ -324,47 +319,35 @@ pub unsafe fn set_float64<M: Model>(
 ) -> fmi3Status {
     let f = "fmi3SetFloat64";
     let count = ValueCount::Declared(n_values);
-    unsafe {
-        calls::access::<M, _>(
-            c,
-            f,
-            Function::Set,
-            vr,
-            nvr,
-            values,
-            count,
-            |inst, vrs, values| {
-                let n_table = inst.table.vars.len() as u32;
-                if vrs.iter().all(|&v| v < n_table) {
-                    return inst.set(f, Kind::Real, vrs, values);
-                }
-                // FMI 3.0-only value references: arrays expand to their elements (then all or
-                // nothing, as for scalars); `time` and `event_indicators` are not settable.
-                let table = inst.table.clone();
-                let extras = &table.fmi3;
-                let mut elements = Vec::with_capacity(values.len());
-                for &v in vrs {
-                    if v == extras.time || extras.event_indicators.is_some_and(|(ei, _)| ei == v) {
-                        let name = if v == extras.time {
-                            super::TIME_NAME
-                        } else {
-                            super::EVENT_INDICATORS_NAME
-                        };
-                        return inst.log.error(&format!(
-                        "{f}: cannot set '{name}' (value reference {v}): it is calculated by the \
-                         FMU; nothing was set"
-                    ));
-                    }
-                    match extras.array(v) {
-                        Some(a) => elements.extend((a.first..a.first + a.len()).map(|e| e as u32)),
-                        None => elements.push(v),
-                    }
-                }
-                inst.set(f, Kind::Real, &elements, values)
-            },
-        )
-    }
-    .raw()
+    let body = |inst: &mut Instance<M>, vrs: &[u32], values: &[f64]| {
+        if table_scalars(inst, vrs) {
+            return inst.set(f, Kind::Real, vrs, values);
+        }
+        // FMI 3.0-only value references: arrays expand to their elements (then all or
+        // nothing, as for scalars); `time` and `event_indicators` are not settable.
+        let table = inst.table.clone();
+        let extras = &table.fmi3;
+        let mut elements = Vec::with_capacity(values.len());
+        for &v in vrs {
+            if v == extras.time || extras.event_indicators.is_some_and(|(ei, _)| ei == v) {
+                let name = if v == extras.time {
+                    super::TIME_NAME
+                } else {
+                    super::EVENT_INDICATORS_NAME
+                };
+                return inst.log.error(&format!(
+                    "{f}: cannot set '{name}' (value reference {v}): it is calculated by the \
+                     FMU; nothing was set"
+                ));
+            }
+            match extras.array(v) {
+                Some(a) => elements.extend((a.first..a.first + a.len()).map(|e| e as u32)),
+                None => elements.push(v),
+            }
+        }
+        inst.set(f, Kind::Real, &elements, values)
+    };
+    unsafe { calls::access::<M, _>(c, f, Function::Set, vr, nvr, values, count, body) }.raw()
 }
 
 /// `fmi3GetInt32` (Integer variables), `fmi3GetInt64` (Enumerations), `fmi3GetBoolean`:
@@ -382,19 +365,9 @@ pub unsafe fn get_integers<M: Model, T: CInteger>(
     n_values: usize,
 ) -> fmi3Status {
     let count = ValueCount::Declared(n_values);
-    unsafe {
-        calls::access::<M, _>(
-            c,
-            f,
-            Function::Get,
-            vr,
-            nvr,
-            values,
-            count,
-            |inst, vrs, out| get_converted(inst, f, kind, vrs, out),
-        )
-    }
-    .raw()
+    let body =
+        |inst: &mut Instance<M>, vrs: &[u32], out: &mut [T]| get_converted(inst, f, kind, vrs, out);
+    unsafe { calls::access::<M, _>(c, f, Function::Get, vr, nvr, values, count, body) }.raw()
 }
 
 /// `fmi3SetInt32`, `fmi3SetInt64`, `fmi3SetBoolean`: all or nothing, no allocation.
@@ -444,19 +417,10 @@ pub unsafe fn no_such_type<M: Model>(
          Enumeration)"
     );
     let unread = std::ptr::null::<u8>();
-    unsafe {
-        calls::access::<M, _>(
-            c,
-            f,
-            which,
-            vr,
-            nvr,
-            unread,
-            ValueCount::Unread,
-            |inst, vrs, _| calls::no_such_type(inst, f, vrs, &what),
-        )
-    }
-    .raw()
+    let body =
+        |inst: &mut Instance<M>, vrs: &[u32], _: &[u8]| calls::no_such_type(inst, f, vrs, &what);
+    let count = ValueCount::Unread;
+    unsafe { calls::access::<M, _>(c, f, which, vr, nvr, unread, count, body) }.raw()
 }
 
 /// `fmi3GetDirectionalDerivative` (`call` is [`FMI3_DIRECTIONAL`]: `sensitivity = J seed`)
