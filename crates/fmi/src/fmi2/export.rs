@@ -609,10 +609,9 @@ macro_rules! fmi2_model_exchange_symbols {
 /// (`fmi3_exports`: all 75 functions of fmi3Functions.h) (one binary serves both interfaces; a model without
 /// [`crate::Capabilities::model_exchange`] refuses an ME `fmi2Instantiate`).
 /// Every FMU of this workspace declares both interfaces, so the exported symbols are exactly
-/// those of the declared interfaces (the ELF check of the shipped binaries requires it). A
-/// binary that links several FMU rlibs (the packager) links only while they all export the same
-/// symbol set: rustc references every `#[no_mangle]` symbol of its dependencies. Use once per
-/// FMU crate.
+/// those of the declared interfaces (the ELF check of the shipped binaries requires it). Two
+/// FMU rlibs cannot be linked into one binary (their `#[no_mangle]` symbols clash), which is why
+/// each FMU crate packages itself through its own `examples/package.rs`. Use once per FMU crate.
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
