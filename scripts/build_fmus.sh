@@ -44,10 +44,15 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 mode=portable
+# --cross (or SEATVIB_CROSS=1): the shipped archives also carry the Windows and macOS binaries
+# of scripts/build_cross.sh (binaries/win64 + darwin64, FMI 3.0 x86_64-windows, x86_64-darwin,
+# aarch64-darwin); the toolchain comes from scripts/setup_cross.sh.
+cross="${SEATVIB_CROSS:-0}"
 case "${1:-}" in
     "") ;;
     --native) mode=native ;;
-    *) echo "usage: scripts/build_fmus.sh [--native]" >&2; exit 2 ;;
+    --cross) cross=1 ;;
+    *) echo "usage: scripts/build_fmus.sh [--native | --cross]" >&2; exit 2 ;;
 esac
 target_dir="${CARGO_TARGET_DIR:-$root/target}"
 venv="${SEATVIB_VENV:-$root/.venv}"
@@ -100,16 +105,29 @@ else
     cargo build --release "${build_args[@]}"
 fi
 
+cross_args2=()
+cross_args3=()
+if [ "$mode" = portable ] && [ "$cross" = 1 ]; then
+    bash "$root/scripts/build_cross.sh" windows macos
+fi
 mkdir -p "$out"
 fmu_files=()
 fmu3_files=()
 for entry in "${entries[@]}"; do
     id="${entry%% *}"
     crate="${entry#* }"
-    "$fmu_tool" package "$id" --lib "$lib_dir/lib${crate//-/_}.so" --out "$out"
+    if [ "$mode" = portable ] && [ "$cross" = 1 ]; then
+        c="$root/build/cross"
+        cross_args2=(--add-binary "win64=$c/win64/$id.dll" --add-binary "darwin64=$c/darwin64/$id.dylib")
+        cross_args3=(--add-binary "x86_64-windows=$c/win64/$id.dll"
+            --add-binary "x86_64-darwin=$c/x86_64-darwin/$id.dylib"
+            --add-binary "aarch64-darwin=$c/aarch64-darwin/$id.dylib")
+    fi
+    "$fmu_tool" package "$id" --lib "$lib_dir/lib${crate//-/_}.so" --out "$out" "${cross_args2[@]}"
     fmu_files+=("$out/$id.fmu")
     # The FMI 3.0 archive of the same library (it exports the fmi2 and the fmi3 functions).
-    "$fmu_tool" package "$id" --fmi 3 --lib "$lib_dir/lib${crate//-/_}.so" --out "$out/fmi3"
+    "$fmu_tool" package "$id" --fmi 3 --lib "$lib_dir/lib${crate//-/_}.so" --out "$out/fmi3" \
+        "${cross_args3[@]}"
     fmu3_files+=("$out/fmi3/$id.fmu")
 done
 

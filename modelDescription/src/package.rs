@@ -92,11 +92,19 @@ fn check_shared_object(path: &Path, bytes: &[u8]) -> Result<(), String> {
 pub const OTHER_PLATFORMS: &[(&str, &str)] =
     &[("win64", "dll"), ("win32", "dll"), ("darwin64", "dylib")];
 
+/// The FMI 3.0 platform folders (`<architecture>-<operating system>`) a binary built elsewhere
+/// may go into, with the file extension there. x86_64-linux is the `--lib` of the package.
+pub const OTHER_PLATFORMS3: &[(&str, &str)] = &[
+    ("x86_64-windows", "dll"),
+    ("x86_64-darwin", "dylib"),
+    ("aarch64-darwin", "dylib"),
+];
+
 /// A binary of another platform, built elsewhere, to add to the archive
 /// (`seatvib-fmu package ... --add-binary <platform>=<path>`).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct AddedBinary {
-    /// FMI 2.0 platform folder: one of [`OTHER_PLATFORMS`].
+    /// Platform folder: one of [`OTHER_PLATFORMS`] (FMI 2.0) or [`OTHER_PLATFORMS3`] (FMI 3.0).
     pub platform: String,
     /// The file to add (stored as `binaries/<platform>/<modelIdentifier>.<ext>`).
     pub path: PathBuf,
@@ -124,7 +132,10 @@ impl AddedBinary {
 /// The file extension of a binary in `binaries/<platform>/`, or a message naming the known
 /// platforms.
 fn extension_of(platform: &str) -> Result<&'static str, String> {
-    if platform == PLATFORM {
+    if let Some((_, ext)) = OTHER_PLATFORMS3.iter().find(|(p, _)| *p == platform) {
+        return Ok(ext);
+    }
+    if platform == PLATFORM || platform == PLATFORM3 {
         return Err(format!(
             "--add-binary {PLATFORM}: the {PLATFORM} binary is the package's --lib; \
              --add-binary takes another platform: {}",
@@ -138,8 +149,13 @@ fn extension_of(platform: &str) -> Result<&'static str, String> {
         .ok_or_else(|| {
             format!(
                 "unknown platform {platform:?} for --add-binary; FMI 2.0 platform folders \
-                 accepted: {}",
-                platform_names()
+                 accepted: {}; FMI 3.0: {}",
+                platform_names(),
+                OTHER_PLATFORMS3
+                    .iter()
+                    .map(|(p, _)| *p)
+                    .collect::<Vec<_>>()
+                    .join(", ")
             )
         })
 }
@@ -157,9 +173,9 @@ fn platform_names() -> String {
 fn check_platform_binary(platform: &str, path: &Path, bytes: &[u8]) -> Result<(), String> {
     let kind = binary_kind(bytes);
     let want = match platform {
-        "win64" => "PE x86-64",
+        "win64" | "x86_64-windows" => "PE x86-64",
         "win32" => "PE i386",
-        "darwin64" => "Mach-O 64-bit",
+        "darwin64" | "x86_64-darwin" | "aarch64-darwin" => "Mach-O 64-bit",
         other => return Err(format!("unknown platform {other:?}")),
     };
     let ok = match platform {
@@ -259,8 +275,31 @@ pub fn write_fmu_with(
         (format!("binaries/{PLATFORM}/{id}.so"), so, 0o755),
         ("documentation/index.html".into(), html.into_bytes(), 0o644),
     ];
+    add_binaries(&mut entries, added, OTHER_PLATFORMS, id)?;
+    write_archive(entries, id, out_dir, unix_time)
+}
+
+/// Appends each of `added` as `binaries/<platform>/<id>.<ext>`, refusing a platform folder not in
+/// `platforms` (the other FMI version's folders), a binary of the wrong kind, or a platform
+/// given twice.
+fn add_binaries(
+    entries: &mut Vec<(String, Vec<u8>, u32)>,
+    added: &[AddedBinary],
+    platforms: &[(&str, &str)],
+    id: &str,
+) -> Result<(), String> {
     for a in added {
-        let ext = extension_of(&a.platform)?;
+        let Some(&(_, ext)) = platforms.iter().find(|(p, _)| *p == a.platform) else {
+            return Err(format!(
+                "--add-binary {}: not a platform folder of this FMI version (accepted: {})",
+                a.platform,
+                platforms
+                    .iter()
+                    .map(|(p, _)| *p)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+        };
         let bytes = fs::read(&a.path).map_err(|e| {
             format!(
                 "--add-binary {}={}: cannot read: {e}",
@@ -275,7 +314,7 @@ pub fn write_fmu_with(
         }
         entries.push((name, bytes, 0o755));
     }
-    write_archive(entries, id, out_dir, unix_time)
+    Ok(())
 }
 
 /// The platform folder of the shared library in an FMI 3.0 archive (FMI 3.0 section 2.5.1.1:
@@ -292,6 +331,20 @@ pub fn write_fmu3(
     desc: &Description,
     extra_html: &str,
     lib: &Path,
+    out_dir: &Path,
+    unix_time: i64,
+) -> Result<PathBuf, String> {
+    write_fmu3_with(desc, extra_html, lib, &[], out_dir, unix_time)
+}
+
+/// [`write_fmu3`] plus binaries of other platforms built elsewhere ([`OTHER_PLATFORMS3`]),
+/// each checked to be a library of its platform and stored as
+/// `binaries/<platform>/<modelIdentifier>.<ext>`.
+pub fn write_fmu3_with(
+    desc: &Description,
+    extra_html: &str,
+    lib: &Path,
+    added: &[AddedBinary],
     out_dir: &Path,
     unix_time: i64,
 ) -> Result<PathBuf, String> {
@@ -319,6 +372,7 @@ pub fn write_fmu3(
             0o644,
         ));
     }
+    add_binaries(&mut entries, added, OTHER_PLATFORMS3, id)?;
     write_archive(entries, id, out_dir, unix_time)
 }
 

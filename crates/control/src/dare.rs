@@ -101,9 +101,9 @@ pub fn spectral_radius_bound<const N: usize>(a: &SMatrix<f64, N, N>) -> f64 {
         if n == 0.0 {
             return 0.0;
         }
-        best = best.min(((n.ln() + log_scale) / power).exp());
+        best = best.min(libm::exp((libm::log(n) + log_scale) / power));
         m /= n;
-        log_scale = 2.0 * (log_scale + n.ln());
+        log_scale = 2.0 * (log_scale + libm::log(n));
         m = m * m;
         power *= 2.0;
     }

@@ -59,7 +59,7 @@ pub use observer::{design_observer, DiscreteObserver, NoiseLevels, Sensors};
 pub use optimised::{optimised_design, optimised_gain, OPTIMISED_GAIN};
 pub use robust::robust_placement;
 
-use linalg::{fmt_c, C64};
+use linalg::{fmt_c, modulus, C64};
 
 /// Relative tolerance of the pole checks: duplicate detection, conjugate pairing and the
 /// verification of the achieved closed-loop poles.
@@ -161,7 +161,7 @@ pub fn rule_poles(
     let ol = modal::open_loop_pairs(model)?;
     let mut out = [Complex::new(0.0, 0.0); 10];
     for (i, lam) in ol.iter().enumerate() {
-        let wn = scale * lam.norm();
+        let wn = scale * modulus(*lam);
         let p = Complex::new(-damping * wn, wn * (1.0 - damping * damping).sqrt());
         out[2 * i] = p;
         out[2 * i + 1] = p.conj();
@@ -203,7 +203,7 @@ pub fn check_explicit_poles(poles: &[Complex<f64>; 10]) -> Result<[Complex<f64>;
         }
     }
     for (i, p) in poles.iter().enumerate() {
-        if !(p.im.abs() > POLE_TOLERANCE * p.norm()) {
+        if !(p.im.abs() > POLE_TOLERANCE * modulus(*p)) {
             return Err(DesignError::new(format!(
                 "pole {} = {} is real (|Im| <= 1e-9 |p|): only complex-conjugate pairs are \
                  accepted, one pair per body mode",
@@ -226,10 +226,10 @@ pub fn check_explicit_poles(poles: &[Complex<f64>; 10]) -> Result<[Complex<f64>;
         if p.im <= 0.0 {
             continue;
         }
-        let tol = POLE_TOLERANCE * p.norm();
+        let tol = POLE_TOLERANCE * modulus(*p);
         let partner = (0..10)
             .filter(|&j| !used[j] && poles[j].im < 0.0)
-            .map(|j| (j, (poles[j] - p.conj()).norm()))
+            .map(|j| (j, modulus(poles[j] - p.conj())))
             .filter(|&(_, d)| d <= tol)
             .min_by(|a, b| a.1.total_cmp(&b.1));
         match partner {
@@ -245,11 +245,15 @@ pub fn check_explicit_poles(poles: &[Complex<f64>; 10]) -> Result<[Complex<f64>;
         }
         upper.push(*p);
     }
-    upper.sort_by(|a, b| a.norm().total_cmp(&b.norm()).then(a.im.total_cmp(&b.im)));
+    upper.sort_by(|a, b| {
+        modulus(*a)
+            .total_cmp(&modulus(*b))
+            .then(a.im.total_cmp(&b.im))
+    });
     for i in 0..5 {
         for j in (i + 1)..5 {
             let (a, b) = (upper[i], upper[j]);
-            if (a - b).norm() <= POLE_TOLERANCE * a.norm().max(b.norm()) {
+            if modulus(a - b) <= POLE_TOLERANCE * modulus(a).max(modulus(b)) {
                 return Err(DesignError::new(format!(
                     "poles {} and {} are duplicates (equal within relative 1e-9); each of the \
                      five pairs must be distinct",
@@ -292,8 +296,8 @@ pub fn design(
     if !(max_pole_error <= POLE_TOLERANCE) {
         let worst = (0..10)
             .max_by(|&i, &j| {
-                let ei = (achieved[i] - requested[i]).norm() / requested[i].norm();
-                let ej = (achieved[j] - requested[j]).norm() / requested[j].norm();
+                let ei = modulus(achieved[i] - requested[i]) / modulus(requested[i]);
+                let ej = modulus(achieved[j] - requested[j]) / modulus(requested[j]);
                 ei.total_cmp(&ej)
             })
             .unwrap_or(0);

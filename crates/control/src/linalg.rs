@@ -7,6 +7,14 @@ use crate::DesignError;
 
 /// Complex scalar.
 pub(crate) type C64 = Complex<f64>;
+
+/// `|z|` by the pure-Rust `libm::hypot`: num-complex's `norm` calls the platform's C `hypot`
+/// (glibc, msvcrt and libSystem differ by an ulp), and the design's poles and gains must be
+/// the same numbers on every platform.
+#[inline]
+pub(crate) fn modulus(z: C64) -> f64 {
+    libm::hypot(z.re, z.im)
+}
 /// Fixed-size complex matrix.
 pub(crate) type CMat<const R: usize, const C: usize> = SMatrix<C64, R, C>;
 
@@ -174,7 +182,7 @@ pub(crate) fn match_poles(requested: &[C64; 10], achieved: &[C64; 10]) -> ([C64;
                 if used_a[j] {
                     continue;
                 }
-                let e = (a - r).norm() / r.norm();
+                let e = modulus(a - r) / modulus(*r);
                 if e < best.0 || best.1 == 10 {
                     best = (e, i, j);
                 }

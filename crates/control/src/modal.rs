@@ -4,7 +4,9 @@
 use nalgebra::{Complex, SMatrix, SVector};
 use seatvib_model::LinearModel;
 
-use crate::linalg::{cplx, csvd, fmt_c, g_matrix, gain_from_eigenvectors, null_vector, CMat, C64};
+use crate::linalg::{
+    cplx, csvd, fmt_c, g_matrix, gain_from_eigenvectors, modulus, null_vector, CMat, C64,
+};
 use crate::{check_explicit_poles, DesignError};
 
 /// The five damped open-loop modes: upper-half-plane eigenvalues of A (ordered as
@@ -38,7 +40,7 @@ pub(crate) fn open_loop_pairs(model: &LinearModel) -> Result<[C64; 5], DesignErr
     let mut out = [Complex::new(0.0, 0.0); 5];
     for (i, o) in out.iter_mut().enumerate() {
         let (p, q) = (poles[2 * i], poles[2 * i + 1]);
-        let tol = 1e-9 * p.norm();
+        let tol = 1e-9 * modulus(p);
         if !(p.re.is_finite() && p.im.is_finite()) {
             return Err(DesignError::new(format!(
                 "open-loop mode {}: eigenvalue {} is not finite",
@@ -46,7 +48,7 @@ pub(crate) fn open_loop_pairs(model: &LinearModel) -> Result<[C64; 5], DesignErr
                 fmt_c(p)
             )));
         }
-        if !(p.im > tol) || !((q - p.conj()).norm() <= tol) {
+        if !(p.im > tol) || !(modulus(q - p.conj()) <= tol) {
             return Err(DesignError::new(format!(
                 "open-loop mode {}: eigenvalues {} and {} are not a complex-conjugate pair \
                  (an overdamped mode); the pole rule and modal placement need five oscillatory \

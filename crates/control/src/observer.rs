@@ -44,7 +44,7 @@ use nalgebra::{Complex, SMatrix, SVector, Schur};
 use seatvib_model::LinearModel;
 
 use crate::dare::kalman_predictor;
-use crate::linalg::{fmt_c, null_vector, EPS, MAX_NITER};
+use crate::linalg::{fmt_c, modulus, null_vector, EPS, MAX_NITER};
 use crate::{modal, DesignError};
 
 /// Estimator state dimension: 10 plant states, seat displacement, seat velocity, biases.
@@ -237,7 +237,7 @@ pub fn check_observability(model: &LinearModel, sensors: &Sensors) -> Result<(),
             for k in 0..10 {
                 hv += v[k] * row[k];
             }
-            if hv.norm() > OBSERVABLE_TOLERANCE * row.norm() * v.norm() {
+            if modulus(hv) > OBSERVABLE_TOLERANCE * row.norm() * v.norm() {
                 seen_by.push(j);
             }
         }
@@ -260,7 +260,7 @@ pub fn check_observability(model: &LinearModel, sensors: &Sensors) -> Result<(),
             format!(
                 "open-loop mode {} ({:.4} Hz, eigenvalue {}): {hint}",
                 i + 1,
-                lam.norm() / (2.0 * std::f64::consts::PI),
+                modulus(*lam) / (2.0 * std::f64::consts::PI),
                 fmt_c(*lam)
             )
         })
@@ -424,12 +424,12 @@ pub fn design_observer(
     }
     let f_error = f - l * h_matrix;
     let poles = sorted_eigenvalues(&f_error)?;
-    if let Some(p) = poles.iter().find(|p| !(p.norm() < 1.0)) {
+    if let Some(p) = poles.iter().find(|p| !(modulus(**p) < 1.0)) {
         return Err(DesignError::new(format!(
             "observer at h = {h} s: the error dynamics are not stable (pole {} of modulus \
              {:.9})",
             fmt_c(*p),
-            p.norm()
+            modulus(*p)
         )));
     }
     Ok(DiscreteObserver {
@@ -465,8 +465,8 @@ fn sorted_eigenvalues(m: &EstMatrix) -> Result<[Complex<f64>; N_ESTIMATOR], Desi
         };
     }
     out.sort_by(|a, b| {
-        b.norm()
-            .total_cmp(&a.norm())
+        modulus(*b)
+            .total_cmp(&modulus(*a))
             .then(a.im.abs().total_cmp(&b.im.abs()))
             .then(b.im.total_cmp(&a.im))
     });

@@ -40,7 +40,11 @@ pub fn optimised_design(model: &LinearModel) -> Result<Design, DesignError> {
     let gain = optimised_gain();
     let acl = model.a - model.bu * gain;
     let mut poles = linalg::eigenvalues(&acl)?;
-    poles.sort_by(|a, b| a.norm().total_cmp(&b.norm()).then(b.im.total_cmp(&a.im)));
+    poles.sort_by(|a, b| {
+        linalg::modulus(*a)
+            .total_cmp(&linalg::modulus(*b))
+            .then(b.im.total_cmp(&a.im))
+    });
     let worst = poles
         .iter()
         .copied()

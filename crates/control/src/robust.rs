@@ -11,7 +11,9 @@
 use nalgebra::{Complex, SMatrix, SVector, SymmetricEigen};
 use seatvib_model::LinearModel;
 
-use crate::linalg::{cplx, fmt_c, g_matrix, gain_from_eigenvectors, CMat, C64, EPS, MAX_NITER};
+use crate::linalg::{
+    cplx, fmt_c, g_matrix, gain_from_eigenvectors, modulus, CMat, C64, EPS, MAX_NITER,
+};
 use crate::modal::upper;
 use crate::{check_explicit_poles, DesignError};
 
@@ -65,7 +67,7 @@ pub(crate) fn robust_run_with(
         let qr = n.qr();
         bases[i] = qr.q();
         rs[i] = qr.r();
-        let rd = (0..3).map(|j| rs[i][(j, j)].norm());
+        let rd = (0..3).map(|j| modulus(rs[i][(j, j)]));
         let (rmin, rmax) = rd.fold((f64::INFINITY, 0.0_f64), |(a, b), x| (a.min(x), b.max(x)));
         if !(rmin > 1e-12 * rmax) {
             return Err(DesignError::new(format!(
@@ -205,8 +207,8 @@ fn update_pair(
     } else {
         let e1 = eig.eigenvectors.column(idx[0]).into_owned();
         let ph = e1.dotc(&c_old);
-        if ph.norm() > 0.0 {
-            e1 * (ph / ph.norm())
+        if modulus(ph) > 0.0 {
+            e1 * (ph / modulus(ph))
         } else {
             e1
         }

@@ -275,8 +275,8 @@ impl LinearModel {
         // The real Schur form gives exactly conjugate pairs, so the modulus of (re, |im|) is
         // the same for both members and the tie is broken by the sign of the imaginary part.
         poles.sort_by(|p, q| {
-            let mp = p.re.hypot(p.im.abs());
-            let mq = q.re.hypot(q.im.abs());
+            let mp = libm::hypot(p.re, p.im.abs());
+            let mq = libm::hypot(q.re, q.im.abs());
             mp.total_cmp(&mq)
                 .then(p.re.total_cmp(&q.re))
                 .then(q.im.total_cmp(&p.im))

@@ -561,7 +561,7 @@ impl Params {
                 ),
             );
         }
-        let axis_norm = self.ex.hypot(self.ez);
+        let axis_norm = libm::hypot(self.ex, self.ez);
         if (axis_norm - 1.0).abs() > AXIS_NORM_TOLERANCE {
             return refuse(
                 "ex",

@@ -77,14 +77,14 @@ pub fn fast_cos_core(x: f64) -> f64 {
     f64::from_bits(picked ^ sign)
 }
 
-/// `cos(x)`: [`fast_cos_core`] within its range, libm's `cos` outside it (and for
-/// infinities and NaN).
+/// `cos(x)`: [`fast_cos_core`] within its range, the pure-Rust `libm::cos` outside it (and
+/// for infinities and NaN), so the result is the same on every platform.
 #[inline]
 pub fn fast_cos(x: f64) -> f64 {
     if x.abs() <= FAST_COS_MAX_ARG {
         fast_cos_core(x)
     } else {
-        x.cos()
+        libm::cos(x)
     }
 }
 
@@ -160,7 +160,10 @@ mod tests {
     #[test]
     fn outside_the_range_falls_back_to_libm() {
         for x in [neighbour(FAST_COS_MAX_ARG, 1), -1e8, 1e12, 1e300, f64::MAX] {
-            assert_eq!(fast_cos(x), x.cos(), "{x:e}");
+            // The pure-Rust libm (the same bits on every platform), within 1 ulp of the
+            // platform's own cos.
+            assert_eq!(fast_cos(x), libm::cos(x), "{x:e}");
+            assert!((fast_cos(x) - x.cos()).abs() <= f64::EPSILON, "{x:e}");
         }
         assert!(fast_cos(f64::NAN).is_nan());
         assert!(fast_cos(f64::INFINITY).is_nan());

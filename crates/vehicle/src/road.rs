@@ -215,7 +215,7 @@ fn lane_sum(a: &[f64], w: &[f64], p: &[f64], s: f64, cos: impl Fn(f64) -> f64) -
 impl Iso8608Profile {
     /// Number of lines for `lines_per_octave` over [n_min, n_max] (at least 1).
     pub fn line_count(n_min: f64, n_max: f64, lines_per_octave: u32) -> usize {
-        let octaves = (n_max / n_min).log2();
+        let octaves = libm::log2(n_max / n_min);
         (f64::from(lines_per_octave) * octaves).ceil().max(1.0) as usize
     }
 
@@ -228,7 +228,7 @@ impl Iso8608Profile {
             if j == count {
                 n_max
             } else {
-                n_min * ratio.powf(j as f64 / count as f64)
+                n_min * libm::pow(ratio, j as f64 / count as f64)
             }
         };
         let mut rng = SplitMix64::from_i32(seed);
@@ -615,7 +615,7 @@ impl Road {
                 let profile = self.profile.as_ref().map_or(0.0, |pr| pr.height(s));
                 fade_in(s, p.fade_in_length) * profile
             }
-            RoadMode::Sine => p.sine_amplitude * (2.0 * PI * p.sine_frequency * t).sin(),
+            RoadMode::Sine => p.sine_amplitude * libm::sin(2.0 * PI * p.sine_frequency * t),
             RoadMode::Bump => {
                 half_cosine_bump(p.speed * t - p.bump_position, p.bump_height, p.bump_length)
             }
@@ -632,7 +632,7 @@ pub fn fade_in(s: f64, length: f64) -> f64 {
     } else if s <= 0.0 {
         0.0
     } else {
-        0.5 * (1.0 - (PI * s / length).cos())
+        0.5 * (1.0 - libm::cos(PI * s / length))
     }
 }
 
@@ -640,7 +640,7 @@ pub fn fade_in(s: f64, length: f64) -> f64 {
 /// for `xi` in [0, length] (xi measured from the bump's start), 0 elsewhere.
 pub fn half_cosine_bump(xi: f64, height: f64, length: f64) -> f64 {
     if (0.0..=length).contains(&xi) {
-        height * (PI * xi / length).sin()
+        height * libm::sin(PI * xi / length)
     } else {
         0.0
     }

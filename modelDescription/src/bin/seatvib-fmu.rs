@@ -11,7 +11,7 @@
 //! seatvib-fmu package <ID> --lib <lib.so> --out <dir> [--add-binary <platform>=<path>]...
 //!                                                      write <dir>/<ID>.fmu and, next to it,
 //!                                                      <dir>/<ID>_OspModelDescription.xml
-//! seatvib-fmu package <ID> --fmi 3 --lib <lib.so> --out <dir>
+//! seatvib-fmu package <ID> --fmi 3 --lib <lib.so> --out <dir> [--add-binary <platform>=<path>]...
 //!                                                      write the FMI 3.0 archive <dir>/<ID>.fmu
 //! seatvib-fmu list [--crates]                          print the model identifiers
 //!                                                      (with --crates: `<ID> <cargo package>`)
@@ -35,7 +35,8 @@ const USAGE: &str = "usage:
   seatvib-fmu xml <ID> [--fmi 3]
   seatvib-fmu osp-xml <ID>
   seatvib-fmu update-xml
-  seatvib-fmu package <ID> --fmi 3 --lib <path to lib<crate>.so> --out <dir>
+  seatvib-fmu package <ID> --fmi 3 --lib <path to lib<crate>.so> --out <dir> [--add-binary <platform>=<path>]...
+      (platform: x86_64-windows, x86_64-darwin or aarch64-darwin; repeatable)
   seatvib-fmu package <ID> --lib <path to lib<crate>.so> --out <dir> [--add-binary <platform>=<path>]...
       (platform: win64, win32 or darwin64; repeatable)
   seatvib-fmu list [--crates]";
@@ -121,11 +122,8 @@ fn run(args: &[String]) -> Result<(), String> {
         ["package", id, "--fmi", "3", rest @ ..] => {
             let (desc, extra) = lookup(id)?;
             let (lib, out, added) = package_options(rest)?;
-            if !added.is_empty() {
-                return Err("--add-binary is for the FMI 2.0 archive only".into());
-            }
             let time = package::packaging_time()?;
-            let path = package::write_fmu3(&desc, &extra, &lib, &out, time)?;
+            let path = package::write_fmu3_with(&desc, &extra, &lib, &added, &out, time)?;
             println!("{}", path.display());
             Ok(())
         }

@@ -12,10 +12,16 @@
 //!   of FMI 3.0, since one library serves the FMI 2.0 and the FMI 3.0 archive), no more and no
 //!   fewer.
 //!
+//! The Windows DLLs and macOS dylibs of the archive get their own rules ([`foreign`]: system-only
+//! imports, the same exact export set, install names, minimum macOS, arm64 code signature, no
+//! build path).
+//!
 //! [`check_fmu`] reads one archive and returns a [`FmuReport`]; a violation names the FMU, the
 //! library, the rule and the offending symbol or library. The `fmu-elf-check` binary prints the
 //! report of a folder of archives (scripts/test.sh runs it on build/fmus), and the crate's
 //! integration test fails on any violation.
+
+pub mod foreign;
 
 use std::collections::BTreeSet;
 use std::fmt;
@@ -421,17 +427,31 @@ pub struct FmuReport {
     pub interfaces: Interfaces,
     /// One per `.so` in the archive.
     pub binaries: Vec<BinaryReport>,
+    /// One per `.dll` / `.dylib` in the archive.
+    pub foreign: Vec<ForeignReport>,
+}
+
+/// The check of one Windows or macOS library inside an archive ([`foreign`]).
+#[derive(Clone, Debug)]
+pub struct ForeignReport {
+    /// Entry name in the archive (`binaries/win64/<id>.dll`).
+    pub entry: String,
+    /// What was read.
+    pub facts: foreign::ForeignFacts,
+    /// The rules it breaks (empty: all good).
+    pub violations: Vec<Violation>,
 }
 
 impl FmuReport {
     /// Every violation as one line: `<fmu> <entry>: [<rule>] <detail>`.
     pub fn failures(&self) -> Vec<String> {
-        self.binaries
-            .iter()
-            .flat_map(|b| {
-                b.violations
+        let elf = self.binaries.iter().map(|b| (&b.entry, &b.violations));
+        let other = self.foreign.iter().map(|b| (&b.entry, &b.violations));
+        elf.chain(other)
+            .flat_map(|(entry, violations)| {
+                violations
                     .iter()
-                    .map(move |v| format!("{} {}: [{}] {}", self.fmu, b.entry, v.rule, v.detail))
+                    .map(move |v| format!("{} {}: [{}] {}", self.fmu, entry, v.rule, v.detail))
             })
             .collect()
     }
@@ -458,6 +478,44 @@ impl fmt::Display for FmuReport {
                 b.max_glibc,
                 b.facts.needed.join(" "),
                 b.facts.exports.len(),
+                if b.violations.is_empty() {
+                    "ok".to_string()
+                } else {
+                    format!("{} VIOLATIONS", b.violations.len())
+                }
+            )?;
+        }
+        for b in &self.foreign {
+            writeln!(
+                f,
+                "{} {}: {}; links {}; exported {}; min macOS {}; install name {}; {} signed \
+                 arm64; {}",
+                self.fmu,
+                b.entry,
+                b.facts.kinds.join("+"),
+                b.facts
+                    .libraries
+                    .iter()
+                    .cloned()
+                    .collect::<Vec<_>>()
+                    .join(" "),
+                b.facts
+                    .exports
+                    .iter()
+                    .map(|e| e.len().to_string())
+                    .collect::<Vec<_>>()
+                    .join("/"),
+                if b.facts.min_os.is_empty() {
+                    "-".to_string()
+                } else {
+                    b.facts.min_os.join("/")
+                },
+                if b.facts.install_names.is_empty() {
+                    "-".to_string()
+                } else {
+                    b.facts.install_names.join("/")
+                },
+                b.facts.signed_slices,
                 if b.violations.is_empty() {
                     "ok".to_string()
                 } else {
@@ -527,10 +585,39 @@ pub fn check_fmu(path: &Path) -> Result<FmuReport, String> {
             violations,
         });
     }
+    let mut others: Vec<String> = zip
+        .file_names()
+        .filter(|n| n.starts_with("binaries/") && (n.ends_with(".dll") || n.ends_with(".dylib")))
+        .map(str::to_string)
+        .collect();
+    others.sort();
+    let mut foreign = Vec::new();
+    for entry in others {
+        let bytes = {
+            let mut e = zip
+                .by_name(&entry)
+                .map_err(|e| format!("{fmu}: entry {entry}: {e}"))?;
+            let mut b = Vec::new();
+            e.read_to_end(&mut b)
+                .map_err(|e| format!("{fmu}: entry {entry}: {e}"))?;
+            b
+        };
+        let (facts, violations) = if entry.ends_with(".dll") {
+            foreign::check_pe(&bytes, &expected)
+        } else {
+            foreign::check_macho(&bytes, &expected)
+        };
+        foreign.push(ForeignReport {
+            entry,
+            facts,
+            violations,
+        });
+    }
     Ok(FmuReport {
         fmu,
         interfaces,
         binaries,
+        foreign,
     })
 }
 
