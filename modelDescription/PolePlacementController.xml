@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PolePlacementController" guid="{94868822-3aa7-eaec-9d8c-2dc067d87798}" description="Multivariable pole-placement controller for the 5-DOF seated body: relative displacement and absolute velocity feedback from seat actuators (Fx, Fz, My), gain designed at initialisation by modal placement (CONTROLLER.md)." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="3">
+<fmiModelDescription fmiVersion="2.0" modelName="PolePlacementController" guid="{2bee7597-d2d5-621a-8383-1fba7fa42440}" description="Multivariable pole-placement controller for the 5-DOF seated body: relative displacement and absolute velocity feedback from seat actuators (Fx, Fz, My), gain designed at initialisation by modal placement (CONTROLLER.md)." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="PolePlacementController" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="PolePlacementController" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -195,10 +195,10 @@
       <Enumeration declaredType="Placement" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="pole_re[1]" valueReference="30" description="Explicit pole 1 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-5.35559322752925"/>
+      <Real unit="1/s" start="-5.3555932275292495"/>
     </ScalarVariable>
     <ScalarVariable name="pole_re[2]" valueReference="31" description="Explicit pole 2 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-5.35559322752925"/>
+      <Real unit="1/s" start="-5.3555932275292495"/>
     </ScalarVariable>
     <ScalarVariable name="pole_re[3]" valueReference="32" description="Explicit pole 3 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="-14.373379795967118"/>
@@ -207,10 +207,10 @@
       <Real unit="1/s" start="-14.373379795967118"/>
     </ScalarVariable>
     <ScalarVariable name="pole_re[5]" valueReference="34" description="Explicit pole 5 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-21.507271727708392"/>
+      <Real unit="1/s" start="-21.50727172770839"/>
     </ScalarVariable>
     <ScalarVariable name="pole_re[6]" valueReference="35" description="Explicit pole 6 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" start="-21.507271727708392"/>
+      <Real unit="1/s" start="-21.50727172770839"/>
     </ScalarVariable>
     <ScalarVariable name="pole_re[7]" valueReference="36" description="Explicit pole 7 (pole_mode = explicit): real part" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" start="-35.0339298421694"/>

@@ -6,8 +6,9 @@
 #   build/cross/win64/<ID>.dll          x86_64-pc-windows-gnu (mingw-w64 linker); also the
 #                                       FMI 3.0 x86_64-windows binary (the same file)
 #   build/cross/x86_64-darwin/<ID>.dylib, build/cross/aarch64-darwin/<ID>.dylib
-#                                       cargo-zigbuild; install name <ID>.dylib, exported
-#                                       symbols cut to the fmi2/fmi3 set, ad-hoc signed
+#                                       linked by ld64.lld (scripts/ld64_cc.sh): install name
+#                                       <ID>.dylib, exports = the fmi2/fmi3 set, arm64 ad-hoc
+#                                       signed by the linker
 #   build/cross/darwin64/<ID>.dylib     the universal (x86_64 + arm64) dylib of FMI 2.0 (llvm-lipo)
 #   build/cross/aarch64-linux/lib<crate>.so
 #                                       aarch64-unknown-linux-gnu.2.17 (cargo-zigbuild), for the
@@ -81,26 +82,41 @@ build_windows() {
 }
 
 # --- macOS -----------------------------------------------------------------------------------
+# Linked by Debian's ld64.lld through scripts/ld64_cc.sh (zig's Mach-O linker ignores rustc's
+# exported-symbols list and exports ~1,900 std symbols): exports exactly the fmi2/fmi3 set, the
+# install name <ID>.dylib, and on arm64 the linker's own ad-hoc signature, valid as nothing
+# edits the file afterwards (llvm-lipo only places the slices side by side). libSystem's stub
+# comes from zig's bundled darwin libc (the venv's ziglang wheel).
 build_macos() {
-    local arch triple min folder
+    local arch triple min sdk="$tc/macos-sdk" zig_darwin names=""
+    zig_darwin="$("$venv/bin/python" -c 'import ziglang, os; print(os.path.join(os.path.dirname(ziglang.__file__), "lib", "libc", "darwin"))')"
+    mkdir -p "$sdk/usr/lib"
+    cp "$zig_darwin/libSystem.tbd" "$sdk/usr/lib/libSystem.tbd"
+    ln -sf libSystem.tbd "$sdk/usr/lib/libc.tbd"
+    ln -sf libSystem.tbd "$sdk/usr/lib/libm.tbd"
+    for entry in "${entries[@]}"; do
+        local id="${entry%% *}" crate="${entry#* }"
+        names+="lib${crate//-/_}.dylib=$id.dylib "
+    done
     for arch in x86_64 aarch64; do
         triple="$arch-apple-darwin"
         if [ "$arch" = aarch64 ]; then min=11.0; else min=10.13; fi
-        step "macos: cargo zigbuild --target $triple (minimum macOS $min)"
-        MACOSX_DEPLOYMENT_TARGET="$min" \
+        step "macos: cargo build --target $triple (ld64.lld, minimum macOS $min)"
+        local upper="${triple//-/_}"
+        env MACOSX_DEPLOYMENT_TARGET="$min" SDKROOT="$sdk" SEATVIB_MACOS_SDK="$sdk" \
+            SEATVIB_INSTALL_NAMES="$names" \
+            "CARGO_TARGET_${upper^^}_LINKER=$root/scripts/ld64_cc.sh" \
             CARGO_ENCODED_RUSTFLAGS="$(encoded_flags "${rustflags[@]}")" \
             CARGO_TARGET_DIR="$target_dir" \
-            cargo zigbuild --quiet --release --target "$triple" "${build_args[@]}"
-        folder="$out/$arch-darwin"
-        mkdir -p "$folder"
+            cargo build --quiet --release --target "$triple" "${build_args[@]}"
+        mkdir -p "$out/$arch-darwin"
         for entry in "${entries[@]}"; do
             local id="${entry%% *}" crate="${entry#* }"
-            bash "$root/scripts/finish_dylib.sh" "$target_dir/$triple/release/lib${crate//-/_}.dylib" \
-                "$folder/$id.dylib" "$id.dylib"
+            cp "$target_dir/$triple/release/lib${crate//-/_}.dylib" "$out/$arch-darwin/$id.dylib"
         done
         step_done
     done
-    step "macos: universal darwin64 dylibs (llvm-lipo) and signatures"
+    step "macos: universal darwin64 dylibs (llvm-lipo)"
     mkdir -p "$out/darwin64"
     for entry in "${entries[@]}"; do
         local id="${entry%% *}"

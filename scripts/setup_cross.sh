@@ -12,8 +12,10 @@
 #                                  by every build (also the reproducibility check's second build)
 #   .toolchains/VERSION            the rustc-web version in use (printed by every cross build)
 #
-# System packages (apt-get install): libllvm22 (the compiler's LLVM), gcc-mingw-w64-x86-64 (the
-# Windows linker), libgit2-1.5 (cargo-web), wine + wine64 (the Windows tests), qemu-user (the aarch64 tests), llvm
+# System packages (apt-get install): libllvm22 (the compiler's LLVM), lld-22 (ld64.lld, the macOS
+# linker: scripts/ld64_cc.sh), gcc-mingw-w64-x86-64 (the
+# Windows linker), libgit2-1.5 (cargo-web), wine + wine64 (the Windows tests), qemu-user +
+# libc6-arm64-cross (the aarch64 tests: the master runs on the aarch64 glibc), llvm
 # (llvm-lipo, llvm-objcopy, llvm-install-name-tool for the macOS dylibs).
 #
 # Debian's security suite serves only its newest rustc-web: the version got is checked against
@@ -38,7 +40,7 @@ export SEATVIB_MACOS_MIN_AARCH64=11.0 SEATVIB_MACOS_MIN_X86_64=10.13
 log() { printf '[setup-cross] %s\n' "$*"; }
 
 # --- Debian system packages ------------------------------------------------------------------
-APT_PACKAGES=(libllvm22 libgit2-1.5 gcc-mingw-w64-x86-64 wine wine64 qemu-user llvm)
+APT_PACKAGES=(libllvm22 lld-22 libgit2-1.5 gcc-mingw-w64-x86-64 wine wine64 qemu-user libc6-arm64-cross llvm)
 missing=()
 for pkg in "${APT_PACKAGES[@]}"; do
     dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")

@@ -18,7 +18,7 @@ here="$root/tests/cross"
 fmus="${1:-$root/build/fmus}"
 venv="${SEATVIB_VENV:-$root/.venv}"
 work="$(mktemp -d /tmp/seatvib-cross.XXXXXX)"
-trap 'rm -rf "$work"' EXIT
+trap 'WINEPREFIX="$work/wineprefix" wineserver -k 2>/dev/null; rm -rf "$work"' EXIT
 steps=1000
 failed=0
 

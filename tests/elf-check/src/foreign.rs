@@ -446,6 +446,51 @@ mod tests {
         assert!(verify_code_signature(&sb, 32, 32).is_err());
     }
 
+    /// `code` followed by a SuperBlob with one SHA-256 CodeDirectory over it (4 KiB pages), as
+    /// a linker writes it; returns the file and the blob's (offset, size).
+    fn signed(code: &[u8]) -> (Vec<u8>, usize, usize) {
+        let pages: Vec<&[u8]> = code.chunks(4096).collect();
+        let hash_offset = 44usize;
+        let cd_len = hash_offset + 32 * pages.len();
+        let mut cd = Vec::new();
+        for v in [
+            0xfade_0c02u32,
+            cd_len as u32,
+            0x20400,
+            0x2,
+            hash_offset as u32,
+            0,
+            0,
+            pages.len() as u32,
+            code.len() as u32,
+        ] {
+            cd.extend_from_slice(&v.to_be_bytes());
+        }
+        cd.extend_from_slice(&[32, 2, 0, 12, 0, 0, 0, 0]);
+        for page in &pages {
+            cd.extend_from_slice(Sha256::digest(page).as_slice());
+        }
+        let mut blob = Vec::new();
+        for v in [0xfade_0cc0u32, (20 + cd.len()) as u32, 1, 0, 20] {
+            blob.extend_from_slice(&v.to_be_bytes());
+        }
+        blob.extend_from_slice(&cd);
+        let mut file = code.to_vec();
+        let off = file.len();
+        file.extend_from_slice(&blob);
+        (file, off, blob.len())
+    }
+
+    #[test]
+    fn a_valid_signature_verifies_and_an_edit_after_signing_is_caught() {
+        let code: Vec<u8> = (0..10_000u32).map(|i| (i * 7 % 251) as u8).collect();
+        let (mut file, off, size) = signed(&code);
+        verify_code_signature(&file, off, size).unwrap();
+        file[5000] ^= 1; // an edit after signing (page 1)
+        let e = verify_code_signature(&file, off, size).unwrap_err();
+        assert!(e.contains("page 1"), "{e}");
+    }
+
     #[test]
     fn garbage_is_not_a_dll() {
         let expected = BTreeSet::new();
