@@ -24,7 +24,7 @@
 #
 #   bash scripts/setup_cross.sh            (called by scripts/setup.sh; ~8-10 min cold on 2 cores)
 #
-# Environment: SEATVIB_TOOLCHAINS (default <checkout>/.toolchains).
+# Environment: SEATVIB_TOOLCHAINS (default <checkout>/.toolchains), SEATVIB_CROSS_TARGETS.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -32,7 +32,9 @@ TC="${SEATVIB_TOOLCHAINS:-$ROOT/.toolchains}"
 # The rustc-web version the README's compiler record names.
 RUST_WEB_EXPECTED="1.96.0+dfsg1-1~deb12u2"
 # Every cross target whose standard library goes into the shared sysroot.
-CROSS_TARGETS=(x86_64-pc-windows-gnu x86_64-apple-darwin aarch64-apple-darwin aarch64-unknown-linux-gnu)
+# SEATVIB_CROSS_TARGETS (space-separated) limits them, e.g. without aarch64-unknown-linux-gnu
+# (only the qemu-user test needs it) to save its ~2-4 min cold.
+read -r -a CROSS_TARGETS <<<"${SEATVIB_CROSS_TARGETS:-x86_64-pc-windows-gnu x86_64-apple-darwin aarch64-apple-darwin aarch64-unknown-linux-gnu}"
 # Minimum macOS versions (LC_BUILD_VERSION minos) of the dylibs: Big Sur for arm64 (the first
 # macOS on Apple Silicon), High Sierra for x86_64.
 export SEATVIB_MACOS_MIN_AARCH64=11.0 SEATVIB_MACOS_MIN_X86_64=10.13
@@ -58,12 +60,16 @@ fi
 log "Debian packages: $(dpkg-query -W -f '${Package} ${Version}, ' "${APT_PACKAGES[@]}")"
 
 # --- Debian's rustc-web, extracted ----------------------------------------------------------
-RUST_DEBS=(rustc-web cargo-web libstd-rust-web-dev libstd-rust-web-1.96 rust-web-src)
 candidate="$(apt-cache policy rustc-web | awk '/Candidate:/ { print $2 }')"
 if [ -z "$candidate" ] || [ "$candidate" = "(none)" ]; then
     apt-get update >/dev/null
     candidate="$(apt-cache policy rustc-web | awk '/Candidate:/ { print $2 }')"
 fi
+# The runtime std package is named by the minor version (libstd-rust-web-1.96): take the one
+# libstd-rust-web-dev depends on, so a newer rustc-web still finds its own.
+std_runtime="$(apt-cache depends "libstd-rust-web-dev=$candidate" 2>/dev/null |
+    awk '/Depends: libstd-rust-web-1/ { print $2; exit }')"
+RUST_DEBS=(rustc-web cargo-web libstd-rust-web-dev "${std_runtime:-libstd-rust-web-1.96}" rust-web-src)
 if [ "$candidate" != "$RUST_WEB_EXPECTED" ]; then
     log "NOTE: Debian serves rustc-web $candidate, the README records $RUST_WEB_EXPECTED:" \
         "the cross binaries will be built by $candidate (update the record if it passes)"
