@@ -18,7 +18,15 @@ here="$root/tests/cross"
 fmus="${1:-$root/build/fmus}"
 venv="${SEATVIB_VENV:-$root/.venv}"
 work="$(mktemp -d /tmp/seatvib-cross.XXXXXX)"
-trap 'WINEPREFIX="$work/wineprefix" wineserver -k 2>/dev/null; rm -rf "$work"' EXIT
+cleanup() {
+    local rc=$?
+    # stop this prefix's wineserver (it keeps files open) before removing the prefix
+    WINEPREFIX="$work/wineprefix" wineserver -k 2>/dev/null || true
+    WINEPREFIX="$work/wineprefix" wineserver -w 2>/dev/null || true
+    rm -rf "$work" 2>/dev/null || true
+    exit "$rc"
+}
+trap cleanup EXIT
 steps=1000
 failed=0
 
@@ -93,3 +101,4 @@ if [ "$failed" -ne 0 ]; then
     exit 1
 fi
 echo "cross: every platform bit-identical to linux64"
+exit 0
