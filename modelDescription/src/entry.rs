@@ -22,11 +22,13 @@
 //! package --lib <lib.so> --out <dir> [--add-binary <platform>=<path>]...
 //!                                              write <dir>/<ID>.fmu (FMI 2.0) and, next to
 //!                                              it, <dir>/<ID>_OspModelDescription.xml
-//! package --fmi 3 --lib <lib.so> --out <dir>   write the FMI 3.0 archive <dir>/<ID>.fmu
+//! package --fmi 3 --lib <lib.so> --out <dir> [--add-binary <platform>=<path>]...
+//!                                              write the FMI 3.0 archive <dir>/<ID>.fmu
 //! ```
 //!
-//! `--add-binary` (repeatable) adds a binary built elsewhere for another FMI 2.0 platform
-//! (win64, win32, darwin64) as `binaries/<platform>/<ID>.<dll|dylib>`. `package` stamps the
+//! `--add-binary` (repeatable) adds a binary built elsewhere for another platform (FMI 2.0:
+//! win64, win32, darwin64; FMI 3.0: x86_64-windows, x86_64-darwin, aarch64-darwin) as
+//! `binaries/<platform>/<ID>.<dll|dylib>`. `package` stamps the
 //! XML and the zip entries with `SOURCE_DATE_EPOCH` when set, otherwise with the current time.
 //! Usually run through `scripts/build_fmus.sh`.
 
@@ -106,7 +108,8 @@ const USAGE: &str = "usage (cargo run -p <fmu crate> --example package -- ...):
   xml [--fmi 3]
   osp-xml
   update-xml
-  package --fmi 3 --lib <path to lib<crate>.so> --out <dir>
+  package --fmi 3 --lib <path to lib<crate>.so> --out <dir> [--add-binary <platform>=<path>]...
+      (platform: x86_64-windows, x86_64-darwin or aarch64-darwin; repeatable)
   package --lib <path to lib<crate>.so> --out <dir> [--add-binary <platform>=<path>]...
       (platform: win64, win32 or darwin64; repeatable)";
 
@@ -218,11 +221,9 @@ pub fn run_at(fmu: &Fmu, args: &[String], unix_time: Option<i64>) -> Result<(), 
         }
         ["package", "--fmi", "3", rest @ ..] => {
             let (lib, out, added) = package_options(rest)?;
-            if !added.is_empty() {
-                return Err("--add-binary is for the FMI 2.0 archive only".into());
-            }
             let time = packaging_time()?;
-            let path = package::write_fmu3(desc, &fmu.documentation_html, &lib, &out, time)?;
+            let path =
+                package::write_fmu3_with(desc, &fmu.documentation_html, &lib, &added, &out, time)?;
             println!("{}", path.display());
             Ok(())
         }
