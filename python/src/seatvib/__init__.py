@@ -11,7 +11,14 @@ set-up, seat-port check and results around `master.run_system`), `ssp`
 (SSP packages and other masters), `monolithic` (the coupled system as one state space),
 `iso2631` (ISO 2631-1 weightings and metrics), `frequency` (the SPEC model and its frequency
 responses), `comfort` (the road comfort channels and actuator summary), `plots`, `report`,
-`sweep` (Dask), `cli` (the `seatvib` command).
+`sweep` (Dask), `demo` (`seatvib demo`), `resources` (the packaged data: FMUs, presets,
+reference data), `cli` (the `seatvib` command).
+
+``seatvib.fmu_path("SeatedBody5DOF")`` is the installed FMI 2.0 archive (``fmi3=True``: the FMI
+3.0 one), ready for ``fmpy.simulate_fmu``.
 """
 
+from .resources import fmu_path, preset, presets
+
 __version__ = "0.1.0"
+__all__ = ["__version__", "fmu_path", "preset", "presets"]

@@ -1,9 +1,13 @@
-"""The `seatvib` command: ISO 2631-1 comfort, transmissibility and apparent mass through the
-FMUs, reports, parameter sweeps and the calibration of the occupant (`fit`).
+"""The `seatvib` command: the demo, ISO 2631-1 comfort, transmissibility and apparent mass
+through the FMUs, reports, parameter sweeps, the calibration of the occupant (`fit`), the SSP
+and OSP system files (`ssp`, `osp`) and the installed FMU archives (`fmu-path`).
 
-Every command that runs the occupant takes `--params FILE.ssv` (an SSP 1.0 parameter set such
-as presets/iso5982-mean.ssv): the plant gets its values as start values, and the controller is
-designed on that occupant."""
+Every command that runs the occupant takes `--params FILE.ssv` (an SSP 1.0 parameter set, or the
+name of a packaged preset: iso5982-mean, spec-default): the plant gets its values as start
+values, and the controller is designed on that occupant.
+
+Bad input (a parameter an FMU refuses, a malformed .ssv or CSV, a missing FMU) is reported in
+one line naming the file and the reason, exit status 1; `--debug` shows the traceback."""
 
 from __future__ import annotations
 
@@ -20,10 +24,17 @@ from . import __version__
 def _common(p: argparse.ArgumentParser):
     p.add_argument("--fmu-dir", type=Path, default=None,
                    help="folder with SeatedBody5DOF.fmu, PolePlacementController.fmu and QuarterCarSeat.fmu "
-                        "(default $SEATVIB_FMU_DIR or the repository's build/fmus)")
-    p.add_argument("--params", type=Path, default=None, metavar="FILE.ssv",
-                   help="occupant parameters (SSP 1.0 .ssv, e.g. presets/iso5982-mean.ssv) for the plant; "
-                        "the controller is designed on the same occupant (default: the plant's start values)")
+                        "(default $SEATVIB_FMU_DIR, the installed FMUs, a source checkout's build/fmus)")
+    p.add_argument("--params", type=_preset, default=None, metavar="FILE.ssv",
+                   help="occupant parameters (SSP 1.0 .ssv, or a packaged preset: iso5982-mean, spec-default) "
+                        "for the plant; the controller is designed on the same occupant (default: the plant's "
+                        "start values)")
+
+
+def _preset(text: str) -> Path:
+    from .resources import preset
+
+    return preset(text)
 
 
 def _plant_params(args) -> dict | None:
@@ -256,6 +267,33 @@ def cmd_fit(args) -> int:
     return 0
 
 
+def cmd_demo(args) -> int:
+    from . import demo
+
+    return demo.run(args)
+
+
+def cmd_ssp(args) -> int:
+    from . import ssp
+
+    if args.params is not None:
+        args.params = str(_preset(args.params))
+    return ssp.run(args)
+
+
+def cmd_osp(args) -> int:
+    from . import osp
+
+    return osp.run(args)
+
+
+def cmd_fmu_path(args) -> int:
+    from .resources import fmu_path
+
+    print(fmu_path(args.name, fmi3=args.fmi3, fmus=args.fmu_dir))
+    return 0
+
+
 # ---- parser ----------------------------------------------------------------------------------------
 
 
@@ -263,7 +301,32 @@ def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="seatvib", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--version", action="version", version=f"seatvib {__version__}")
+    ap.add_argument("--debug", action="store_true",
+                    help="on an error, show the Python traceback and every FMU log message")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    from . import demo, osp, ssp
+
+    p = sub.add_parser("demo", help="a road through a vehicle FMU, the body on its seat, open vs closed loop",
+                       description=demo.__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    demo.add_arguments(p)
+    p.set_defaults(fn=cmd_demo)
+
+    p = sub.add_parser("ssp", help="write the coupled systems as SSP 1.0 packages (.ssp)",
+                       description=ssp.__doc__.split("\n\n")[0])
+    ssp.add_arguments(p)
+    p.set_defaults(fn=cmd_ssp)
+
+    p = sub.add_parser("osp", help="write the coupled systems as OSP system structures (libcosim)",
+                       description=osp.__doc__.split("\n\n")[0])
+    osp.add_arguments(p)
+    p.set_defaults(fn=cmd_osp)
+
+    p = sub.add_parser("fmu-path", help="print the path of an installed FMU archive (for fmpy and other tools)")
+    p.add_argument("name", metavar="NAME", help="model identifier, e.g. SeatedBody5DOF")
+    p.add_argument("--fmi3", action="store_true", help="the FMI 3.0 archive (default FMI 2.0)")
+    p.add_argument("--fmu-dir", type=Path, default=None, help="look in this folder instead")
+    p.set_defaults(fn=cmd_fmu_path)
 
     p = sub.add_parser("report", help="write an HTML report (index.html + PNGs + CSV) of every analysis")
     _common(p)
@@ -370,9 +433,48 @@ def parser() -> argparse.ArgumentParser:
     return ap
 
 
+# The exceptions that mean bad input (a file, a parameter, an FMU's refusal): reported in one
+# line. Anything else is a bug: reported in one line too, with a pointer to --debug.
+_USER_ERRORS = (ValueError, OSError, RuntimeError, KeyError, LookupError)
+
+
+def error_message(command: str, exc: BaseException, params=None) -> str:
+    """The one-line report of `exc` raised by `seatvib COMMAND`: the FMU's refusal with the
+    --params file that carried the parameter, a file error with its path, ..."""
+    from fmpy.fmi1 import FMICallException
+
+    from .fmu import FmuCallError
+
+    text = " ".join(str(exc).split()) or type(exc).__name__
+    if isinstance(exc, FileNotFoundError) and exc.filename and str(exc.filename) not in text:
+        text = f"{exc.filename}: {exc.strerror or text}"
+    if isinstance(exc, FMICallException) and not isinstance(exc, FmuCallError):
+        text = f"an FMU refused a call: {text}"
+    if isinstance(exc, FMICallException) and params is not None:
+        text = f"{params}: {text}"
+    if not isinstance(exc, _USER_ERRORS + (FMICallException,)):
+        text = f"internal error ({type(exc).__name__}): {text} (rerun with --debug for the traceback)"
+    return f"seatvib {command}: {text}"
+
+
 def main(argv=None) -> int:
     args = parser().parse_args(argv)
-    return int(args.fn(args) or 0)
+    if args.debug:
+        return int(args.fn(args) or 0)
+    from . import fmu
+
+    # the FMUs' error messages become part of the one-line report (fmu.FmuCallError)
+    fmu.echo_log(True, errors=False)
+    try:
+        return int(args.fn(args) or 0)
+    except KeyboardInterrupt:
+        print(f"seatvib {args.command}: interrupted", file=sys.stderr)
+        return 130
+    except Exception as e:  # noqa: BLE001 - every error is reported in one line, --debug shows more
+        print(error_message(args.command, e, getattr(args, "params", None)), file=sys.stderr)
+        return 1
+    finally:
+        fmu.echo_log(True)
 
 
 if __name__ == "__main__":

@@ -12,7 +12,6 @@ ISO 8608 road generator and quarter car), one way: the seat load is not fed back
 from __future__ import annotations
 
 import math
-import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -40,21 +39,21 @@ from .master import (  # noqa: F401 - re-exported
     run_plant,
 )
 from .interface import CONTROLLER_ID, PLANT_ID, SEAT_INPUTS, SEAT_MOTION, VEHICLES, iso8608_road
+from .resources import MissingFmuError, build_hint, default_fmu_dir
 
-DEFAULT_FMU_DIR = Path(__file__).resolve().parents[3] / "build" / "fmus"
+# The FMU folder at import (seatvib.resources.default_fmu_dir: $SEATVIB_FMU_DIR, the wheel's
+# data/fmus, a source checkout's build/fmus); `fmu_dir()` looks again on every call.
+DEFAULT_FMU_DIR = default_fmu_dir()
 
 # ---- where the FMUs are ----------------------------------------------------------------------
 
 
 def fmu_dir(path=None) -> Path:
-    """The folder of the packaged FMUs: `path`, else $SEATVIB_FMU_DIR, else build/fmus of the
-    repository this file is in."""
+    """The folder of the packaged FMUs: `path`, else $SEATVIB_FMU_DIR, else the installed
+    wheel's FMUs, else a source checkout's build/fmus (seatvib.resources)."""
     if path is not None:
         return Path(path)
-    env = os.environ.get("SEATVIB_FMU_DIR")
-    if env:
-        return Path(env)
-    return DEFAULT_FMU_DIR
+    return default_fmu_dir()
 
 
 def plant_and_controller(fmus=None) -> tuple[Path, Path]:
@@ -63,7 +62,7 @@ def plant_and_controller(fmus=None) -> tuple[Path, Path]:
     plant, ctrl = d / f"{PLANT_ID}.fmu", d / f"{CONTROLLER_ID}.fmu"
     for p in (plant, ctrl):
         if not p.is_file():
-            raise FileNotFoundError(f"{p} is missing: run `bash scripts/build_fmus.sh` first")
+            raise MissingFmuError(f"{p} not found: {build_hint(d)}")
     return plant, ctrl
 
 
@@ -79,7 +78,9 @@ def vehicle_fmu(vehicle, fmus=None) -> Path:
         if path.suffix != ".fmu" and not path.is_dir():
             raise ValueError(f"vehicle must be 'quarter', 'half' or a path to an .fmu, got {spec!r}")
     if not path.exists():
-        raise FileNotFoundError(f"vehicle FMU {path} not found ({BUILD_HINT if known else 'no such file'})")
+        if known:
+            raise MissingFmuError(f"vehicle FMU {path} not found: {build_hint(path.parent)}")
+        raise FileNotFoundError(f"vehicle FMU {path} not found (no such file)")
     return path
 
 

@@ -31,15 +31,105 @@ from pathlib import Path
 import numpy as np
 
 import fmpy
+from fmpy import calloc, free
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Model, FMU2Slave
+from fmpy.fmi2 import (
+    FMU2Model,
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
 from fmpy.fmi3 import FMU3Model, FMU3Slave
 
+from .resources import MissingFmuError, build_hint
+
 FMI2_WARNING = 1
+FMI2_ERROR = 3
 BUILD_HINT = "build and package the FMUs first: bash scripts/build_fmus.sh"
 CO_SIMULATION = "CoSimulation"
 MODEL_EXCHANGE = "ModelExchange"
 INTERFACES = (CO_SIMULATION, MODEL_EXCHANGE)
+
+# ---- the FMUs' log messages -------------------------------------------------------------------
+# The instances opened without their own callbacks log through `_LOG_CALLBACKS`: every message is
+# kept (the last `_LOG_KEEP`) so that a refusal can be reported with the FMU's own reason
+# (`FmuCallError`), and printed as fmpy prints them unless `echo_log(False)` (the `seatvib`
+# command, which reports the reason once itself).
+
+_LOG_KEEP = 64
+_log_records: list[tuple[str, int, str, str]] = []  # (instance name, status, category, message)
+_echo = [True, True]  # print messages; print those with status error or fatal too
+_STATUS = ["OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING"]
+
+
+def echo_log(on: bool, errors: bool = True) -> None:
+    """Print the FMUs' log messages as they come (default) or only keep them; `errors` false
+    keeps the error and fatal ones without printing them (a caller that reports them itself
+    through `FmuCallError`)."""
+    _echo[0] = bool(on)
+    _echo[1] = bool(errors)
+
+
+def _text(b) -> str:
+    return b.decode("utf-8", "replace") if isinstance(b, bytes) else str(b or "")
+
+
+def _record(instance: str, status: int, category, message) -> None:
+    msg = _text(message)
+    with _lock:
+        _log_records.append((instance, int(status), _text(category), msg))
+        del _log_records[:-_LOG_KEEP]
+    if _echo[0] and (_echo[1] or status < FMI2_ERROR):
+        label = _STATUS[status] if 0 <= status < len(_STATUS) else str(status)
+        print(f"[{label}] {msg}")
+
+
+def _fmi2_logger(env, instance_name, status, category, message):
+    _record(_text(instance_name), status, category, message)
+
+
+def last_error(instance: str) -> str | None:
+    """The last message logged with status error or fatal by the instance named `instance`."""
+    with _lock:
+        for name, status, _, msg in reversed(_log_records):
+            if name == instance and status >= FMI2_ERROR:
+                return msg
+    return None
+
+
+_LOG_CALLBACKS = fmi2CallbackFunctions()
+_LOG_CALLBACKS.logger = fmi2CallbackLoggerTYPE(_fmi2_logger)
+_LOG_CALLBACKS.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+_LOG_CALLBACKS.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+try:  # fmpy's native proxy formats the variadic arguments of an FMI 2.0 log message
+    from fmpy.logging import addLoggerProxy
+
+    addLoggerProxy(ctypes.byref(_LOG_CALLBACKS))
+except Exception:  # noqa: BLE001 - without it the message text is passed unformatted
+    pass
+
+
+class FmuCallError(FMICallException):
+    """An FMI call that returned error or fatal, with the FMU's own logged reason (if any) and
+    the model it came from: ``str(e)`` is one line such as "PolePlacementController refused
+    fmi2ExitInitializationMode: design model: parameter kz = -5 must be > 0 (...)"."""
+
+    def __init__(self, model: str, function: str, status: int, reason: str | None):
+        super().__init__(function=function, status=status)
+        self.model = model
+        self.reason = reason
+
+    def __str__(self) -> str:
+        if self.reason:
+            reason = self.reason
+            prefix = f"{self.function}: "
+            if reason.startswith(prefix):
+                reason = reason[len(prefix):]
+            return f"{self.model} refused {self.function}: {reason}"
+        return f"{self.model}: {self.function} failed with status {self.status}"
+
 
 # ---- extraction (once per process) ----------------------------------------------------------
 
@@ -60,7 +150,7 @@ def extracted(fmu) -> str:
     if path.is_dir():
         return str(path)
     if not path.is_file():
-        raise FileNotFoundError(f"{path} not found ({BUILD_HINT})")
+        raise MissingFmuError(f"{path} not found: {build_hint(path.parent)}")
     st = path.stat()
     key = (str(path), st.st_mtime_ns, st.st_size, os.getpid())
     with _lock:
@@ -141,7 +231,10 @@ class FmuInstance:
 
     `fmu`: a .fmu file or an extracted folder. `callbacks`, `logging_on`: passed to fmpy's
     instantiate (default: fmpy's logger, FMU logging off). `free` terminates the instance first
-    unless `terminate_on_free` is false (a master that drives the state machine itself)."""
+    unless `terminate_on_free` is false (a master that drives the state machine itself), and
+    only when that is a legal call: after a completed initialization and no failed call (an
+    instance refused in initialization mode, or one whose call returned error, is freed without
+    fmi2Terminate)."""
 
     terminate_on_free = True
     interface = CO_SIMULATION
@@ -163,6 +256,8 @@ class FmuInstance:
         )
         self._bind()
         self.instantiated = False
+        self.initialized = False
+        self.failed = False
         self.freed = False
 
     def _bind(self):
@@ -171,19 +266,31 @@ class FmuInstance:
         self._get = fn["fmi2GetReal"]
 
     # lifecycle
+    def _call(self, fn, *args, **kwargs):
+        """`fn(*args)` (an fmpy method); a failed call marks the instance failed and raises
+        FmuCallError with the FMU's logged reason."""
+        try:
+            return fn(*args, **kwargs)
+        except FMICallException as e:
+            self.failed = True
+            if isinstance(e, FmuCallError):
+                raise
+            raise FmuCallError(self.md.modelName, e.function, e.status, last_error(self.name)) from e
+
     def instantiate(self) -> "FmuInstance":
-        self.fmu.instantiate(callbacks=self.callbacks, loggingOn=self.logging_on)
+        self.fmu.instantiate(callbacks=self.callbacks or _LOG_CALLBACKS, loggingOn=self.logging_on)
         self.instantiated = True
         return self
 
     def initialize(self, params: dict | None = None, t0: float = 0.0) -> "FmuInstance":
         """setupExperiment(t0), enterInitializationMode, the start values `params` (by name, any
         type), exitInitializationMode."""
-        self.fmu.setupExperiment(startTime=t0)
-        self.fmu.enterInitializationMode()
+        self._call(self.fmu.setupExperiment, startTime=t0)
+        self._call(self.fmu.enterInitializationMode)
         if params:
-            self.set_values(params)
-        self.fmu.exitInitializationMode()
+            self._call(self.set_values, params)
+        self._call(self.fmu.exitInitializationMode)
+        self.initialized = True
         return self
 
     def start(self, params: dict | None = None, t0: float = 0.0) -> "FmuInstance":
@@ -195,7 +302,8 @@ class FmuInstance:
         self.freed = True
         if self.instantiated and self.fmu.component is not None:
             try:
-                if self.terminate_on_free:
+                # fmi2Terminate is legal only after initialization and before any failed call
+                if self.terminate_on_free and self.initialized and not self.failed:
                     self.fmu.terminate()
             finally:
                 self.fmu.freeInstance()  # also unloads (dlclose) this instance's library handle
@@ -206,11 +314,17 @@ class FmuInstance:
         return self
 
     def __exit__(self, *exc):
+        if isinstance(exc[1], FMICallException):
+            self.failed = True  # the FMU may be in its error state: no fmi2Terminate
         try:
             self.free()
         except Exception:  # noqa: BLE001 - never mask the original error
             if exc[0] is None:
                 raise
+
+    def _fail(self, function: str, status: int):
+        self.failed = True
+        raise FmuCallError(self.md.modelName, function, status, last_error(self.name))
 
     # values by name
     def vrs(self, names) -> list[int]:
@@ -256,12 +370,12 @@ class FmuInstance:
         port.array[:] = values
         st = self._set(self.fmu.component, port.vr, port.n, port.val)
         if st > FMI2_WARNING:
-            raise FMICallException(function="fmi2SetReal", status=st)
+            self._fail("fmi2SetReal", st)
 
     def fetch(self, port: Port) -> np.ndarray:
         st = self._get(self.fmu.component, port.vr, port.n, port.val)
         if st > FMI2_WARNING:
-            raise FMICallException(function="fmi2GetReal", status=st)
+            self._fail("fmi2GetReal", st)
         return port.array
 
 
@@ -275,7 +389,7 @@ class Slave(FmuInstance):
     def step(self, t: float, h: float):
         st = self._step(self.fmu.component, t, h, 1)
         if st > FMI2_WARNING:
-            raise FMICallException(function="fmi2DoStep", status=st)
+            self._fail("fmi2DoStep", st)
 
 
 class MEInstance(FmuInstance):
@@ -354,15 +468,21 @@ class _Fmi3:
         self._get = lambda c, vr, n, val: get64(c, vr, n, val, n)
 
     def instantiate(self):
-        self.fmu.instantiate(loggingOn=self.logging_on, logMessage=self.callbacks)
+        name = self.name
+
+        def keep(env, status, category, message):
+            _record(name, status, category, message)
+
+        self.fmu.instantiate(loggingOn=self.logging_on, logMessage=self.callbacks or keep)
         self.instantiated = True
         return self
 
     def initialize(self, params: dict | None = None, t0: float = 0.0):
-        self.fmu.enterInitializationMode(startTime=t0)
+        self._call(self.fmu.enterInitializationMode, startTime=t0)
         if params:
-            self.set_values(params)
-        self.fmu.exitInitializationMode()
+            self._call(self.set_values, params)
+        self._call(self.fmu.exitInitializationMode)
+        self.initialized = True
         return self
 
     def set(self, names, values):
@@ -398,7 +518,7 @@ class Slave3(_Fmi3, Slave):
         event, term, early = (ctypes.byref(f) for f in self._flags)
         st = self._step3(self.fmu.component, t, h, True, event, term, early, ctypes.byref(self._last))
         if st > FMI2_WARNING:
-            raise FMICallException(function="fmi3DoStep", status=st)
+            self._fail("fmi3DoStep", st)
 
 
 class MEInstance3(_Fmi3, MEInstance):
@@ -445,6 +565,6 @@ def open_instance(fmu, name: str = "instance", interface: str = CO_SIMULATION, c
     return cls(fmu, name, callbacks=callbacks, logging_on=logging_on)
 
 
-__all__ = ["BUILD_HINT", "CO_SIMULATION", "MODEL_EXCHANGE", "INTERFACES", "FmuInstance", "MEInstance",
+__all__ = ["BUILD_HINT", "CO_SIMULATION", "FmuCallError", "echo_log", "last_error", "MODEL_EXCHANGE", "INTERFACES", "FmuInstance", "MEInstance",
            "MEInstance3", "Port", "Slave", "Slave3", "extracted", "interfaces", "model_description", "model_identifier",
            "open_instance", "start_values", "variable_unit"]

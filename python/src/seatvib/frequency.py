@@ -4,7 +4,7 @@ This is an independent implementation of the SPEC formulas (no number comes from
 Rust code): `LinearModel.from_params` builds M, C, K, Kb, Cb, S and the state space
 ``x' = A x + Bu u + Bw w`` (x = [q; q'], q = [x1, z1, theta1, theta2, s3], w = [xs, zs, thetas,
 xs', zs', thetas'], u = [Fx, Fz, My]); `LinearModel.from_reference` takes A, Bu, Bw from
-tests/data/reference.json (copied from the project spec; tests/data/README.md).
+seatvib/data/reference.json (copied from the project spec; tests/data/README.md).
 
 Frequency responses are per unit seat *displacement* amplitude in one seat direction j (0 xs,
 1 zs, 2 thetas) with the consistent rate: ``w = [e_j; s e_j]``. The closed loop is the
@@ -48,6 +48,7 @@ import scipy.optimize
 from .interface import LOADS as LOAD_CHANNELS
 from .interface import HEAD_POINT_PARAMETERS, PARAMETERS
 from .interface import Q as Q_NAMES
+from .resources import REFERENCE_JSON
 
 SEAT_DIRECTIONS = ["xs", "zs", "thetas"]
 OUTPUT_CHANNELS = Q_NAMES + ["head_x", "head_z"]
@@ -55,9 +56,9 @@ OUTPUT_CHANNELS = Q_NAMES + ["head_x", "head_z"]
 # Rigid-seat map (CONTROLLER.md section 2): rows x1 z1 theta1 theta2 s3, columns xs zs thetas.
 T_MAP = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 1], [0, 0, 0]], dtype=float)
 
-REPO = Path(__file__).resolve().parents[3]
-# The independent reference values the tests compare against (tests/data/README.md).
-DEFAULT_REFERENCE = REPO / "tests" / "data" / "reference.json"
+# The independent reference values the tests compare against (packaged; provenance:
+# tests/data/README.md).
+DEFAULT_REFERENCE = REFERENCE_JSON
 
 
 def unit(direction) -> int:

@@ -464,13 +464,13 @@ def run_libcosim(path, n: int, observe) -> dict[str, np.ndarray]:
     return {"time": np.arange(1, n + 1) * (t_end / n), **cols}
 
 
-def main(argv=None) -> int:
-    from .ssp import _parse_params
-
-    ap = argparse.ArgumentParser(prog="python -m seatvib.osp", description=__doc__.split("\n\n")[0])
+def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """The options of `seatvib osp`."""
     ap.add_argument("--vehicle", action="append",
                     help="quarter, half or PATH.fmu (repeatable; default: quarter and half)")
-    ap.add_argument("--fmu-dir", default=None, help="folder of the packaged FMUs (default build/fmus)")
+    ap.add_argument("--fmu-dir", default=None,
+                    help="folder of the packaged FMUs (default $SEATVIB_FMU_DIR, the installed ones, "
+                         "a checkout's build/fmus)")
     ap.add_argument("--out", default="build/osp",
                     help="output folder (<out>/<vehicle id>/OspSystemStructure.xml) or .xml file (one vehicle)")
     ap.add_argument("--step", type=float, default=1e-3, help="BaseStepSize [s]")
@@ -479,7 +479,13 @@ def main(argv=None) -> int:
                     help="initial value, e.g. vehicle.speed=10 (repeatable)")
     ap.add_argument("--power-bond", metavar="PATH.fmu",
                     help="instead: the plant bonded to this force/velocity chassis FMU")
-    a = ap.parse_args(argv)
+    return ap
+
+
+def run(a) -> int:
+    """`seatvib osp` with the parsed options `a`; bad input raises."""
+    from .ssp import _parse_params
+
     params = _parse_params(a.param)
     if a.power_bond:
         plant = plant_and_controller(fmu_dir(a.fmu_dir))[0]
@@ -488,11 +494,18 @@ def main(argv=None) -> int:
     if a.open_loop:
         params.setdefault("controller", {})["enabled"] = False
     vehicles = a.vehicle or list(VEHICLES)
-    if len(vehicles) > 1 and a.out.endswith(".xml"):
-        ap.error("--out must be a folder when writing more than one system")
+    if len(vehicles) > 1 and str(a.out).endswith(".xml"):
+        raise ValueError("--out must be a folder when writing more than one system")
     for v in vehicles:
         print(f"wrote {write_osp(a.out, v, params, a.step, fmus=fmu_dir(a.fmu_dir))}")
     return 0
+
+
+def main(argv=None) -> int:
+    """`python -m seatvib.osp ARGS`: an alias of `seatvib osp ARGS`."""
+    from .cli import main as cli_main
+
+    return cli_main(["osp", *(sys.argv[1:] if argv is None else argv)])
 
 
 if __name__ == "__main__":

@@ -413,11 +413,13 @@ def _parse_params(items) -> dict:
     return out
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m seatvib.ssp", description=__doc__.split("\n\n")[0])
+def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """The options of `seatvib ssp`."""
     ap.add_argument("--vehicle", action="append",
                     help="quarter, half or PATH.fmu (repeatable; default: quarter and half)")
-    ap.add_argument("--fmu-dir", default=None, help="folder of the packaged FMUs (default build/fmus)")
+    ap.add_argument("--fmu-dir", default=None,
+                    help="folder of the packaged FMUs (default $SEATVIB_FMU_DIR, the installed ones, "
+                         "a checkout's build/fmus)")
     ap.add_argument("--out", default="build/ssp", help="output folder or .ssp file (one vehicle)")
     ap.add_argument("--step", type=float, default=1e-3, help="baseStepSize of the OSP annotation [s]")
     ap.add_argument("--stop-time", type=float, default=30.0)
@@ -426,7 +428,11 @@ def main(argv=None) -> int:
                     help="parameter binding, e.g. vehicle.road_class=4 (repeatable)")
     ap.add_argument("--params", metavar="FILE.ssv",
                     help="occupant parameter set (SSP 1.0 .ssv) for the plant and the controller's design")
-    a = ap.parse_args(argv)
+    return ap
+
+
+def run(a) -> int:
+    """`seatvib ssp` with the parsed options `a`; bad input raises (ValueError, SsvError, ...)."""
     params: dict[str, dict] = {}
     if a.params:
         from .ssv import controller_params, plant_params
@@ -438,12 +444,19 @@ def main(argv=None) -> int:
     if a.open_loop:
         params.setdefault("controller", {})["enabled"] = False
     vehicles = a.vehicle or list(VEHICLES)
-    if len(vehicles) > 1 and a.out.endswith(".ssp"):
-        ap.error("--out must be a folder when writing more than one .ssp")
+    if len(vehicles) > 1 and str(a.out).endswith(".ssp"):
+        raise ValueError("--out must be a folder when writing more than one .ssp")
     for v in vehicles:
         path = write_ssp(a.out, v, params, a.step, a.stop_time, fmus=fmu_dir(a.fmu_dir))
         print(f"wrote {path}")
     return 0
+
+
+def main(argv=None) -> int:
+    """`python -m seatvib.ssp ARGS`: an alias of `seatvib ssp ARGS`."""
+    from .cli import main as cli_main
+
+    return cli_main(["ssp", *(sys.argv[1:] if argv is None else argv)])
 
 
 if __name__ == "__main__":

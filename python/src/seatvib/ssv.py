@@ -15,7 +15,7 @@ declares every unit used as an ``ssc:Unit`` with its SI ``ssc:BaseUnit`` exponen
   express: the namespace, unique parameter names, finite Real values and that every unit a
   parameter names is declared in ``ssv:Units``.
 
-presets/ holds two: ``spec-default.ssv`` (the FMU's own start values, SPEC section 4) and
+seatvib/data/presets/ (``seatvib.resources.presets()``; a checkout's presets/ links there) holds two: ``spec-default.ssv`` (the FMU's own start values, SPEC section 4) and
 ``iso5982-mean.ssv`` (calibrated by ``seatvib fit`` against ISO 5982 and Fairley & Griffin).
 """
 
@@ -29,8 +29,7 @@ SSV_NS = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
 SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
 NS = {"ssv": SSV_NS, "ssc": SSC_NS}
 
-REPO = Path(__file__).resolve().parents[3]
-PRESETS = REPO / "presets"
+from .resources import PRESETS  # noqa: E402,F401 - the packaged presets (seatvib/data/presets)
 
 # SI base-unit exponents (SSP ssc:BaseUnit attributes) of the plant's parameter units
 UNIT_EXPONENTS = {

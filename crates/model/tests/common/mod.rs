@@ -10,7 +10,7 @@ use serde_json::Value;
 /// repository with their provenance: tests/data/README.md).
 pub const REFERENCE_PATH: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/../../tests/data/reference.json"
+    "/../../python/src/seatvib/data/reference.json"
 );
 
 /// The parsed reference file. Panics with a clear message if it is missing: the tests must
