@@ -4,7 +4,10 @@
 # (as build/fmus has it), their FMI 3.0 archives in fmi3/ (the same binaries), the .ssp files of the
 # coupled systems (python -m seatvib.ssp), their OspSystemStructure.xml (python -m seatvib.osp:
 # osp/<vehicle>/OspSystemStructure.xml, the FMU sources ../../<ID>.fmu), a short user README
-# (scripts/release/README.md) and SHA256SUMS.
+# (scripts/release/README.md), the Python wheel seatvib-<version>-py3-none-<platform>.whl (the
+# package with its data and these FMI 2.0 and 3.0 archives, built by the in-tree backend
+# python/backend/seatvib_backend.py; <platform> manylinux2014_x86_64 while the archives hold Linux
+# binaries only, any once every archive carries Linux, Windows and macOS ones) and SHA256SUMS.
 #
 #   bash scripts/release.sh          -> dist/seatvib-<version>/ (dist/ is git-ignored)
 #
@@ -38,6 +41,14 @@ done
 # written against the bundle's own FMUs, so the relative sources point into the bundle
 .venv/bin/python -m seatvib.osp --fmu-dir "$out" --out "$out/osp"
 sed "s/@VERSION@/$version/g" scripts/release/README.md >"$out/README.md"
+# the wheel, from the same build/fmus (the backend refuses if an FMU is missing)
+SEATVIB_WHEEL_FMUS="$ROOT/build/fmus" .venv/bin/python -m pip wheel --disable-pip-version-check --no-input -q \
+    --no-deps --no-build-isolation --wheel-dir "$out" "$ROOT"
+wheels=("$out"/seatvib-"$version"-*.whl)
+if [ "${#wheels[@]}" -ne 1 ] || [ ! -f "${wheels[0]}" ]; then
+    echo "release: expected one seatvib-$version-*.whl in $out" >&2
+    exit 1
+fi
 (cd "$out" && find . -type f ! -name SHA256SUMS -printf '%P\n' | LC_ALL=C sort | xargs sha256sum >SHA256SUMS)
 
 echo "release: $out"
