@@ -1,6 +1,6 @@
 """The test-specific parts of the closed-loop runs, importable by the tests and by
 scripts/resonance_table.py: the resonance cases (a seat sine at an open-loop natural frequency,
-its steady-state phasors fitted by reference_lti), instances with FMU logging on (conftest's
+its steady-state phasors fitted by reference_lti), instances with FMU logging on (support's
 Instance), the shared fixtures, and the same loop in a second master, libcosim.
 
 The fmpy master loops themselves are the package's (seatvib.master, Gauss-Seidel at fixed step
@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 import fmpy
-from conftest import ACTUATORS, FMU_DIR, HEAD, OUTPUTS, SEAT_INPUTS, STATES, Instance, Q, instances
+from support import ACTUATORS, FMU_DIR, HEAD, OUTPUTS, SEAT_INPUTS, STATES, Instance, Q, instances
 from seatvib import cosim, master
 from seatvib.interface import SEAT_POSITIONS
 

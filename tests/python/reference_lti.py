@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from conftest import REFERENCE_JSON
+from support import REFERENCE_JSON
 
 SEAT = ["xs", "zs", "thetas"]
 DOFS = ["x1", "z1", "theta1", "theta2", "s3"]

@@ -29,7 +29,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import CONTROLLER_ID, HEAD, REPO, Q
+from support import CONTROLLER_ID, HEAD, REPO, Q
 from seatvib import cosim
 from seatvib.frequency import LOAD_CHANNELS, SEAT_DIRECTIONS, LinearModel
 

@@ -43,7 +43,7 @@ from closed_loop import (  # noqa: F401 - fixtures
     start_loop,
     start_quiet,
 )
-from conftest import ACTUATORS, OUTPUTS, STATES, Reference
+from support import ACTUATORS, OUTPUTS, STATES, Reference
 from seatvib import master
 from seatvib.interface import SATURATED, SEAT_POSITIONS
 

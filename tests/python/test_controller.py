@@ -19,7 +19,7 @@ import scipy.signal
 import fmpy.validation
 import reference_lti as rl
 from closed_loop import fmus, make_controller, start_quiet  # noqa: F401 - fixtures
-from conftest import assert_logged, expect_refusal
+from support import assert_logged, expect_refusal
 from seatvib.cosim import controller_gain, controller_poles
 
 pytestmark = pytest.mark.timeout(120)

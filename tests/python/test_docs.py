@@ -18,7 +18,7 @@ import pytest
 import fmpy
 import fmpy.validation
 
-from conftest import CONTROLLER_ID, PLANT_ID, REPO, require_fmu
+from support import CONTROLLER_ID, PLANT_ID, REPO, require_fmu
 from seatvib.interface import VEHICLES
 
 MODELS = [PLANT_ID, CONTROLLER_ID, *VEHICLES.values()]

@@ -19,7 +19,7 @@ import pytest
 from lxml import etree
 
 import reference_lti as rl
-from conftest import REPO
+from support import REPO
 from seatvib import cosim
 from seatvib import fit as F
 from seatvib.frequency import LinearModel
@@ -28,8 +28,8 @@ from seatvib.ssv import SSV_NS, SsvError, plant_params, read_ssv, validate_ssv, 
 
 pytestmark = pytest.mark.timeout(300)
 
-PRESET = REPO / "presets" / "iso5982-mean.ssv"
-DEFAULT_PRESET = REPO / "presets" / "spec-default.ssv"
+PRESET = REPO / "python" / "src" / "seatvib" / "data" / "presets" / "iso5982-mean.ssv"
+DEFAULT_PRESET = PRESET.with_name("spec-default.ssv")
 F_BAND = np.geomspace(0.5, 20.0, 200)
 
 

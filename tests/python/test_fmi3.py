@@ -18,7 +18,7 @@ import ctypes
 import numpy as np
 import pytest
 
-from conftest import REPO, require_fmu
+from support import REPO, require_fmu
 from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi3 import FMU3Model, FMU3Slave, fmi3LogMessageCallback

@@ -7,7 +7,7 @@ import shutil
 
 import pytest
 
-from conftest import require_fmu
+from support import require_fmu
 from seatvib import fmu, system
 
 

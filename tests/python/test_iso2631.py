@@ -19,7 +19,7 @@ import math
 import numpy as np
 import pytest
 
-import conftest  # noqa: F401 - puts the seatvib package on sys.path if it is not installed
+import support  # noqa: F401 - puts the seatvib package on sys.path if it is not installed
 from seatvib import iso2631 as iso
 
 NOMINAL = [0.5, 0.63, 0.8, 1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0, 10.0, 12.5, 16.0,

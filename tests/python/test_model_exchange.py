@@ -21,7 +21,7 @@ from scipy.integrate import solve_ivp
 import fmpy
 from fmpy.fmi2 import FMU2Slave
 
-from conftest import INPUTS, OUTPUTS, STATES
+from support import INPUTS, OUTPUTS, STATES
 from seatvib import fmu
 
 H = 1e-3
@@ -90,7 +90,7 @@ def _rhs(me: fmu.MEInstance):
 def test_cs_and_me_agree_with_held_inputs(plant_dir, plant_md):
     """Inputs held over each 1 ms step (the CS contract): the CS FMU's exact hold step and
     an ME integration of the same FMU (scipy DOP853 at rtol 1e-12 per step) agree."""
-    from conftest import make_inputs
+    from support import make_inputs
 
     V = make_inputs(H, 0.5, seed=7)
     md = plant_md

@@ -13,7 +13,7 @@ import pytest
 
 import fmpy
 
-from conftest import require_fmu
+from support import require_fmu
 from test_model_exchange_vehicle_controller import _ME, _dd, check_against_structure_and_differences
 
 HC = "HalfCarSeat"

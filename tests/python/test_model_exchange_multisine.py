@@ -22,7 +22,7 @@ import scipy.linalg
 from fmpy.fmi2 import FMU2Model
 from fmpy.sundials import CVodeSolver
 
-from conftest import INPUTS, STATES
+from support import INPUTS, STATES
 
 # Seat multisine: per seat direction (xs, zs, thetas) amplitude [m or rad] and frequency [Hz],
 # phases fixed; rates are the exact time derivatives. Actuator loads: one sine each [N, N m].

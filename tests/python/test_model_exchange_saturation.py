@@ -19,7 +19,7 @@ import fmpy
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from conftest import assert_logged, make_callbacks, new_log_sink, rel_err, require_fmu
+from support import assert_logged, make_callbacks, new_log_sink, rel_err, require_fmu
 from seatvib import fmu, master, monolithic, system
 from seatvib.frequency import T_MAP
 from test_system import BUMP

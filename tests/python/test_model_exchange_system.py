@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import rel_err, require_fmu
+from support import rel_err, require_fmu
 from seatvib import fmu, master, monolithic, system
 from seatvib.interface import ACTUATORS as FORCES
 from test_system import BUMP, CHANNELS, CONVERGENCE_T

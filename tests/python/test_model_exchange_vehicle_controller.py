@@ -14,7 +14,7 @@ import pytest
 import fmpy
 from fmpy.validation import validate_fmu
 
-from conftest import require_fmu
+from support import require_fmu
 from seatvib import fmu
 
 QC = "QuarterCarSeat"

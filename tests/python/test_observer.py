@@ -18,7 +18,7 @@ import pytest
 
 import reference_lti as rl
 from closed_loop import fmus, make_controller, start_quiet  # noqa: F401 - fixtures
-from conftest import assert_logged, expect_refusal
+from support import assert_logged, expect_refusal
 from observer_reference import (
     ESTIMATES,
     NOISE_NAMES,
@@ -470,7 +470,7 @@ def test_start_time_and_model_exchange(fmus):
     md = cosim.model_description(fmus.ctrl_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     for feedback in (1, 2):
-        from conftest import make_callbacks, new_log_sink
+        from support import make_callbacks, new_log_sink
 
         env, sink = new_log_sink()
         me = FMU2Model(guid=md.guid, unzipDirectory=cosim.extracted(fmus.ctrl_path),

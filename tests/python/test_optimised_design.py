@@ -16,7 +16,7 @@ import pytest
 
 import reference_lti as rl
 from closed_loop import fmus, make_controller, start_quiet  # noqa: F401 - fixtures
-from conftest import assert_logged, expect_refusal
+from support import assert_logged, expect_refusal
 from observer_reference import run_skyhook
 from seatvib import cosim, iso2631
 from seatvib.comfort import B6_CHANNELS

@@ -39,7 +39,7 @@ import numpy as np
 import pytest
 from lxml import etree
 
-from conftest import REPO, RESULTS_DIR, STATES, merge_json, rel_err, require_fmu
+from support import REPO, RESULTS_DIR, STATES, merge_json, rel_err, require_fmu
 from seatvib import cosim, osp, ssp, system
 from seatvib.interface import FMU_IDS, SEAT_MOTION, VEHICLES
 

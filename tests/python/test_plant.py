@@ -18,7 +18,7 @@ import pytest
 import fmpy
 from fmpy.validation import validate_fmu
 
-from conftest import (
+from support import (
     FMI2_COSIMULATION,
     FMI2_MODEL_EXCHANGE,
     HEAD,

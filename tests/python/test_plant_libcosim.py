@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import INPUTS, OUTPUTS, STATES, make_inputs, rel_errors, run_master
+from support import INPUTS, OUTPUTS, STATES, make_inputs, rel_errors, run_master
 
 libcosimpy = pytest.importorskip("libcosimpy")  # installed by scripts/setup.sh; never skipped in CI
 from libcosimpy.CosimEnums import CosimExecutionState  # noqa: E402

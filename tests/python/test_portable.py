@@ -10,9 +10,9 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import REPO
+from support import REPO
 
-sys.path.insert(0, str(REPO / "python" / "src"))
+sys.path.insert(0, str(REPO / "scripts"))  # doc_plots.py, the build step of build_fmus.sh
 import doc_plots  # noqa: E402
 from seatvib.interface import FMU_IDS  # noqa: E402
 

@@ -30,7 +30,7 @@ import pytest
 import scipy.linalg
 
 import reference_lti
-from conftest import INPUTS, OUTPUTS, REPO, STATES, make_inputs, rel_err
+from support import INPUTS, OUTPUTS, REPO, STATES, make_inputs, rel_err
 from seatvib.cosim import Slave
 
 POWER_BOND_FMU = REPO / "build" / "test-fmus" / "PowerBondVehicle.fmu"
@@ -340,7 +340,7 @@ def test_quarter_car_seat_with_the_stiffest_mount_agrees(slaves, lti, plant_fmu,
     power-bond coupling, at three step sizes: both converge to the reference at first order,
     and to each other."""
     from seatvib.interface import VEHICLES
-    from conftest import require_fmu
+    from support import require_fmu
 
     car_fmu = require_fmu(VEHICLES["quarter"])
     duration = 3.0

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import REPO, rel_err
+from support import REPO, rel_err
 from seatvib import monolithic, system
 
 SWAP_DIR = Path(__file__).resolve().parent / "swap_vehicle"

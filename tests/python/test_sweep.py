@@ -9,7 +9,7 @@ import os
 
 import pytest
 
-from conftest import CONTROLLER_ID, PLANT_ID, REPO, SEATVIB_INSTALLED
+from support import CONTROLLER_ID, PLANT_ID, REPO, SEATVIB_INSTALLED
 from seatvib import sweep
 
 KW = {"seconds": 3.0, "road_seed": 5}

@@ -45,7 +45,7 @@ import pytest
 import fmpy
 from fmpy.validation import validate_fmu
 
-from conftest import REPO, RESULTS_DIR, STATES, merge_json, rel_err, require_fmu
+from support import REPO, RESULTS_DIR, STATES, merge_json, rel_err, require_fmu
 from seatvib import monolithic, ssp, system
 from seatvib.interface import SEAT_ACCELERATIONS, SEAT_MOTION
 from seatvib.interface import VEHICLES as VEHICLE_IDS
