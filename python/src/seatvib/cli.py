@@ -240,7 +240,8 @@ def cmd_fit(args) -> int:
         res = F.fit(targets, names, start=start, bounds=bounds, validator=validator,
                     max_nfev=args.max_nfev, tol=args.tol)
     except ValueError as e:
-        raise SystemExit(f"seatvib fit: {e}") from None
+        where = f"{args.params}: " if args.params is not None and "start parameter set" in str(e) else ""
+        raise SystemExit(f"seatvib fit: {where}{e}") from None
     finally:
         if validator is not None:
             validator.close()
@@ -277,7 +278,16 @@ def cmd_ssp(args) -> int:
     from . import ssp
 
     if args.params is not None:
+        from . import cosim
+        from .fit import check_params
+        from .ssv import plant_params
+
         args.params = str(_preset(args.params))
+        # the package only binds the values: refuse a set the plant would refuse when run
+        plant = cosim.plant_and_controller(cosim.fmu_dir(args.fmu_dir))[0]
+        reason = check_params({**cosim.start_values(plant), **plant_params(args.params)})
+        if reason:
+            raise ValueError(f"{args.params}: the plant FMU would refuse it: {reason}")
     return ssp.run(args)
 
 
