@@ -44,12 +44,12 @@ def bad(tmp_path_factory):
 
 # commands that take --params, with small arguments (OUT is replaced by a folder of the test)
 PARAMS_COMMANDS = {
-    "report": ["report", "--seconds", "1", "--no-measure", "--out", "OUT"],
-    "comfort": ["comfort", "--seconds", "1"],
+    "report": ["report", "--seconds", "3", "--no-measure", "--out", "OUT"],
+    "comfort": ["comfort", "--seconds", "3"],
     "transmissibility": ["transmissibility", "--n", "5"],
     "apparent-mass": ["apparent-mass", "--no-measure"],
     "modes": ["modes"],
-    "sweep": ["sweep", "--scheduler", "serial", "--seconds", "1", "--mass-scale", "1", "--out", "OUT/s.csv"],
+    "sweep": ["sweep", "--scheduler", "serial", "--seconds", "2", "--mass-scale", "1", "--out", "OUT/s.csv"],
     "fit": ["fit", "--fit", "kz", "--max-nfev", "3", "--out", "OUT/fit"],
     "ssp": ["ssp", "--out", "OUT"],
 }
@@ -118,6 +118,13 @@ def test_a_missing_fmu(command, bad, capfd, tmp_path):
     check_report(command, code, text, log, str(bad / "empty"), ".fmu not found", "--fmu-dir")
 
 
+@pytest.mark.parametrize("argv", [["comfort", "--seconds", "2"], ["report", "--seconds", "1", "--out", "OUT"],
+                                  ["sweep", "--seconds", "1", "--out", "OUT/s.csv"]])
+def test_a_road_run_no_longer_than_its_skipped_start(argv, capfd, tmp_path):
+    code, text, log = run_cli(argv, capfd, tmp_path)
+    check_report(argv[0], code, text, log, f"--seconds {argv[2]} must exceed")
+
+
 def test_a_missing_vehicle_file(capfd, tmp_path):
     code, text, log = run_cli(["demo", "--vehicle", str(tmp_path / "none.fmu"), "--duration", "1",
                                "--out", "OUT"], capfd, tmp_path)
@@ -128,7 +135,7 @@ def test_the_installed_command_prints_one_line_and_debug_the_traceback(bad):
     """As a user runs it: `seatvib comfort --params kz.ssv` in a process of its own."""
     exe = Path(sys.executable).with_name("seatvib")
     cmd = [str(exe)] if exe.is_file() else [sys.executable, "-m", "seatvib.cli"]
-    args = ["comfort", "--seconds", "1", "--params", str(bad / "kz.ssv")]
+    args = ["comfort", "--seconds", "3", "--params", str(bad / "kz.ssv")]
     proc = subprocess.run(cmd + args, capture_output=True, text=True, timeout=120, cwd=bad)
     text = proc.stdout + proc.stderr
     assert proc.returncode == 1, text

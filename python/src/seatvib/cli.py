@@ -71,8 +71,17 @@ def _ctrl_params(args) -> dict:
 # ---- commands -------------------------------------------------------------------------------------
 
 
+def _longer_than(seconds: float, skip: float, what: str = "--skip"):
+    """Refuses a road run that leaves nothing after the skipped start transient."""
+    if not seconds > skip:
+        raise ValueError(f"--seconds {seconds:g} must exceed {what} {skip:g} (the start transient the "
+                         "statistics leave out)")
+
+
 def cmd_report(args) -> int:
     from .report import build_report
+
+    _longer_than(args.seconds, 2.0, "the report's skipped start of")
 
     build_report(args.out, args.fmu_dir, seconds=args.seconds, seed=args.seed, road_class=args.road_class,
                  speed=args.speed, measure=not args.no_measure, resonance_md=args.resonance_table,
@@ -83,6 +92,7 @@ def cmd_report(args) -> int:
 def cmd_comfort(args) -> int:
     from . import report
 
+    _longer_than(args.seconds, args.skip)
     s = report.setup(args.fmu_dir, _plant_params(args), controller_params=_ctrl_params(args))
     cf = report.comfort(s, args.seconds, args.skip, args.road_class, args.speed, args.seed, args.h)
     cols = ["channel", "weighting", "aw_open", "aw_closed", "reduction_pct", "mtvv_open", "mtvv_closed",
@@ -178,6 +188,7 @@ def cmd_weighting(args) -> int:
 def cmd_sweep(args) -> int:
     from . import sweep
 
+    _longer_than(args.seconds, 1.0, "the sweep's skipped start of")
     if args.random is not None:
         ranges = {k: getattr(args, k) for k in sweep.FACTORS if getattr(args, k) is not None}
         samples = sweep.population(args.random, args.seed, **{k: _range(v) for k, v in ranges.items()})
