@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import reference_lti as rl
+from seatvib import lti as rl
 from closed_loop import (  # noqa: F401 - fixtures
     AMPLITUDE,
     DIRECTIONS,

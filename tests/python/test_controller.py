@@ -17,7 +17,7 @@ import pytest
 import scipy.signal
 
 import fmpy.validation
-import reference_lti as rl
+from seatvib import lti as rl
 from closed_loop import fmus, make_controller, start_quiet  # noqa: F401 - fixtures
 from support import assert_logged, expect_refusal
 from seatvib.cosim import controller_gain, controller_poles

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 from lxml import etree
 
-import reference_lti as rl
+from seatvib import lti as rl
 from support import REPO
 from seatvib import cosim
 from seatvib import fit as F

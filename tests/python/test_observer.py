@@ -16,10 +16,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import reference_lti as rl
+from seatvib import lti as rl
 from closed_loop import fmus, make_controller, start_quiet  # noqa: F401 - fixtures
 from support import assert_logged, expect_refusal
-from observer_reference import (
+from seatvib.observer import (
     ESTIMATES,
     NOISE_NAMES,
     POLE_IM,
@@ -171,7 +171,7 @@ def test_b9_population_stays_stable(reference_loop, lti):
 
 
 def _zoh(a, b, h):
-    from observer_reference import expm_hold
+    from seatvib.observer import expm_hold
 
     return expm_hold(a, b, h)
 

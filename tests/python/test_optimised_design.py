@@ -14,10 +14,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import reference_lti as rl
+from seatvib import lti as rl
 from closed_loop import fmus, make_controller, start_quiet  # noqa: F401 - fixtures
 from support import assert_logged, expect_refusal
-from observer_reference import run_skyhook
+from seatvib.observer import run_skyhook
 from seatvib import cosim, iso2631
 from seatvib.comfort import B6_CHANNELS
 from seatvib.frequency import LinearModel as PyModel

@@ -29,7 +29,7 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-import reference_lti
+from seatvib import lti as reference_lti
 from support import INPUTS, OUTPUTS, REPO, STATES, make_inputs, rel_err
 from seatvib.cosim import Slave
 

@@ -13,7 +13,7 @@ build/results/resonance_table.md and build/results/transmissibility.png (open- v
 transmissibility: analytic curves from reference.json and the gain the controller FMU reports,
 with the FMU-measured points overlaid).
 
-Usage: .venv/bin/python scripts/resonance_table.py [--fmu-dir build/fmus] [--out build/results]
+Usage: .venv/bin/python scripts/generate/resonance_table.py [--fmu-dir build/fmus] [--out build/results]
 """
 
 from __future__ import annotations
@@ -24,14 +24,13 @@ import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "python"))
+ROOT = Path(__file__).resolve().parents[2]
 
 import numpy as np  # noqa: E402
 
-import closed_loop as cl  # noqa: E402
-import reference_lti as rl  # noqa: E402
 from seatvib import cosim  # noqa: E402
+from seatvib import lti as rl  # noqa: E402
+from seatvib import resonance as cl  # noqa: E402
 
 UNITS = {  # display unit and factor per output
     "x1": ("mm", 1e3), "z1": ("mm", 1e3), "theta1": ("mrad", 1e3), "theta2": ("mrad", 1e3),

@@ -1,6 +1,8 @@
-"""Independent frequency-domain reference for the controller and the closed loop (numpy/scipy).
+"""Independent frequency-domain reference for the controller and the closed loop (numpy/scipy):
+the reference LTI model of the tests and of the generators in scripts/generate/.
 
-Everything here is computed from `tests/data/reference.json` (A, Bu, Bw, M, K, C and the
+Everything here is computed from the reference data (`seatvib/data/reference.json`, provenance
+tests/data/README.md) (A, Bu, Bw, M, K, C and the
 parameters) and from a gain matrix K = [Kp Kv] (3 x 10) that the caller supplies (usually the one
 the controller FMU reports), never from the project's Rust code.
 
@@ -23,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from support import REFERENCE_JSON
+from .resources import REFERENCE_JSON
 
 SEAT = ["xs", "zs", "thetas"]
 DOFS = ["x1", "z1", "theta1", "theta2", "s3"]

@@ -5,7 +5,7 @@ and the B6 comfort table of the README.
 1. docs/observer_transmissibility.png: seat-to-head transmissibility (head fore-aft and vertical
    acceleration per seat acceleration, head pitch per seat displacement) for each seat input,
    open loop, full-state feedback, the observer loop and the skyhook damper of CONTROLLER.md
-   section 5; curves: the sampled loops at h = 1 ms computed from tests/data/reference.json, the
+   section 5; curves: the sampled loops at h = 1 ms computed from seatvib/data/reference.json, the
    gain the controller FMU reports and the observer rebuilt with scipy
    (tests/python/observer_reference.py); dots: the observer loop measured through the FMUs in
    fmpy (seat sines of 5 mm / 5 mrad, steady state fitted after 4 s).
@@ -14,7 +14,7 @@ and the B6 comfort table of the README.
    full state, observer and skyhook, and the B7 actuator figures; printed as markdown and
    written to build/results/observer_b6.md.
 
-Usage: .venv/bin/python scripts/observer_plot.py [--fmu-dir build/fmus] [--out docs]
+Usage: .venv/bin/python scripts/generate/observer_plot.py [--fmu-dir build/fmus] [--out docs]
 (about 30 s once the FMUs are built).
 """
 
@@ -24,14 +24,12 @@ import argparse
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "python"))
-sys.path.insert(0, str(ROOT / "python" / "src"))
+ROOT = Path(__file__).resolve().parents[2]
 
 import numpy as np  # noqa: E402
 
-import reference_lti as rl  # noqa: E402
-from observer_reference import (  # noqa: E402
+from seatvib import lti as rl  # noqa: E402
+from seatvib.observer import (  # noqa: E402
     NOISE_NAMES,
     SENSOR_SWITCHES,
     ObserverLoop,

@@ -1,8 +1,8 @@
 """Independent numpy/scipy reference for the controller's observer mode (feedback = observer)
 and the fmpy master loop that runs it, shared by tests/python/test_observer.py and
-scripts/observer_plot.py.
+scripts/generate/observer_plot.py.
 
-Reference: from tests/data/reference.json's A, Bw, Bu and parameters (reference_lti), the
+Reference: from the reference data's A, Bw, Bu and parameters (seatvib.lti), the
 documented estimator of crates/control/src/observer.rs (module doc) re-built here:
     z = [x (10); ub (3); vb (3); b (3)],  x' = A x + Bw [ub; vb] + Bu u,  ub' = vb,
     vb' = a - b,  b' = 0,  discretised exactly with a and u held: z+ = F z + Ga a + Gu u,
@@ -23,9 +23,9 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sl
 
-import reference_lti as rl
-from seatvib import cosim
-from seatvib.interface import ACTUATORS, PLANT_OUTPUTS, SEAT_INPUTS
+from . import cosim
+from . import lti as rl
+from .interface import ACTUATORS, PLANT_OUTPUTS, SEAT_INPUTS
 
 H_REF = 1e-3
 FEEDBACK_OBSERVER = 2

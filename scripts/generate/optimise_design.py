@@ -2,7 +2,7 @@
 
 The gain K (3 x 10, the law u = -Kp (q - T ub) - Kv q' of CONTROLLER.md section 2) is chosen
 by minimising the ISO 2631-1 weighted accelerations of bar B6 in the frequency domain, subject
-to the actuator limits of bar B7, on the default occupant (tests/data/reference.json):
+to the actuator limits of bar B7, on the default occupant (seatvib/data/reference.json):
 
 - Road: ISO 8608 class C (Gd(n0) = 256e-6 m3, n0 = 0.1 cycles/m, waviness 2) at 20 m/s over
   the generator's band n = 0.011 .. 2.83 cycles/m, temporal PSD Gd(f / v) / v.
@@ -23,7 +23,7 @@ to the actuator limits of bar B7, on the default occupant (tests/data/reference.
   72.5) on x1', z1', theta1'), which is a gain of this form. B8 (static seat-to-body gain = T)
   holds for every K of this form.
 
-Run: `.venv/bin/python scripts/optimise_design.py` (about 5 minutes) prints the design, its
+Run: `.venv/bin/python scripts/generate/optimise_design.py` (about 5 minutes) prints the design, its
 frequency-domain B6/B7 numbers, the Pareto front against the sigma(Fz) bound (`--pareto`) and
 the Rust constant to paste into crates/control/src/optimised.rs.
 """
@@ -37,8 +37,7 @@ from pathlib import Path
 import numpy as np
 import scipy.optimize
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "python" / "src"))
+ROOT = Path(__file__).resolve().parents[2]
 
 from seatvib.frequency import T_MAP, LinearModel  # noqa: E402
 from seatvib.iso2631 import weighting_magnitude  # noqa: E402

@@ -6,13 +6,13 @@ Cases (all deterministic):
 - two random control problems (numpy default_rng seeds 1 and 2; A with eigenvalues outside the
   unit circle, Q = C^T C positive semidefinite, R positive definite);
 - the observer problem of the PolePlacementController (default model, default noise levels
-  and sensors, h = 1 ms), its F, H, Q, R built here in numpy from tests/data/reference.json's
+  and sensors, h = 1 ms), its F, H, Q, R built here in numpy from seatvib/data/reference.json's
   A, Bw, Bu and parameters by the formulas of crates/control/src/observer.rs's module doc
   (the continuous model exactly discretised with a and u held),
   independently of the Rust code; P = solve_discrete_are(F^T, H^T, Q, R) and the predictor
   gain L = F P H^T (H P H^T + R)^-1.
 
-Run: .venv/bin/python scripts/dare_reference.py   (prints the scipy version it used)
+Run: .venv/bin/python scripts/generate/dare_reference.py   (prints the scipy version it used)
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ import numpy as np
 import scipy
 import scipy.linalg as sl
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "tests" / "data" / "dare_reference.json"
 H_REF = 1e-3
 
@@ -102,13 +102,13 @@ def kalman(F, H, Q, R):
 
 
 def main():
-    ref = json.loads((ROOT / "tests" / "data" / "reference.json").read_text())
+    ref = json.loads((ROOT / "python" / "src" / "seatvib" / "data" / "reference.json").read_text())
     prob = observer_problem(ref, H_REF)
     P, L = kalman(prob["F"], prob["H"], prob["Q"], prob["R"])
     out = {
-        "provenance": (f"scripts/dare_reference.py with numpy {np.__version__}, scipy "
+        "provenance": (f"scripts/generate/dare_reference.py with numpy {np.__version__}, scipy "
                        f"{scipy.__version__} (scipy.linalg.solve_discrete_are); observer problem "
-                       "from tests/data/reference.json"),
+                       "from seatvib/data/reference.json"),
         "random_4x2": random_case(1, 4, 2),
         "random_6x3": random_case(2, 6, 3),
         "observer_default_h1ms": {
