@@ -6,8 +6,9 @@
 #   bash scripts/demo.sh --vehicle path/to/MyVehicle.fmu   # any seat-port vehicle FMU
 #
 # Steps: scripts/setup.sh (Debian packages and the pinned .venv), scripts/build_fmus.sh (the
-# FMUs into build/fmus), then scripts/demo.py with the arguments given here (open loop and
-# closed loop through the vehicle, the table on stdout, PNG plots in build/results/).
+# FMUs into build/fmus), then `seatvib demo` (python/src/seatvib/demo.py; the same as an installed
+# wheel's command) with the arguments given here (open loop and closed loop through the vehicle,
+# the table on stdout, PNG plots in build/results/).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -19,4 +20,4 @@ bash scripts/setup.sh
 echo "[demo.sh] building and packaging the FMUs ..."
 bash scripts/build_fmus.sh
 echo "[demo.sh] ready after $(( $(date +%s) - start )) s; running the demo ..."
-exec .venv/bin/python scripts/demo.py "$@"
+exec .venv/bin/seatvib demo "$@"

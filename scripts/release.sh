@@ -2,7 +2,7 @@
 # The release bundle: dist/seatvib-<version>/ with the four shipped .fmu (FMI 2.0; glibc 2.17
 # Linux binaries, reproducible archives), each with its OSP-IS <ID>_OspModelDescription.xml next to it
 # (as build/fmus has it), their FMI 3.0 archives in fmi3/ (the same binaries), the .ssp files of the
-# coupled systems (python -m seatvib.ssp), their OspSystemStructure.xml (python -m seatvib.osp:
+# coupled systems (seatvib ssp), their OspSystemStructure.xml (seatvib osp:
 # osp/<vehicle>/OspSystemStructure.xml, the FMU sources ../../<ID>.fmu), a short user README
 # (scripts/release/README.md), the Python wheel seatvib-<version>-py3-none-<platform>.whl (the
 # package with its data and these FMI 2.0 and 3.0 archives, built by the in-tree backend
@@ -37,9 +37,9 @@ for id in "${ids[@]}"; do
     cp "build/fmus/$id.fmu" "build/fmus/${id}_OspModelDescription.xml" "$out/"
     cp "build/fmus/fmi3/$id.fmu" "$out/fmi3/"
 done
-.venv/bin/python -m seatvib.ssp --fmu-dir build/fmus --out "$out/ssp"
+.venv/bin/seatvib ssp --fmu-dir build/fmus --out "$out/ssp"
 # written against the bundle's own FMUs, so the relative sources point into the bundle
-.venv/bin/python -m seatvib.osp --fmu-dir "$out" --out "$out/osp"
+.venv/bin/seatvib osp --fmu-dir "$out" --out "$out/osp"
 sed "s/@VERSION@/$version/g" scripts/release/README.md >"$out/README.md"
 # the wheel, from the same build/fmus (the backend refuses if an FMU is missing)
 SEATVIB_WHEEL_FMUS="$ROOT/build/fmus" .venv/bin/python -m pip wheel --disable-pip-version-check --no-input -q \

@@ -65,7 +65,9 @@ log "installing $REQ into $VENV"
 log "installing $REQ_BUILD (zig, cargo-zigbuild) into $VENV"
 "$VENV/bin/python" -m pip install --disable-pip-version-check --no-input -q --require-hashes \
     --only-binary :all: -r "$REQ_BUILD"
-# The project's own Python front (python/src/seatvib, the `seatvib` command), editable.
+# The project's own Python front (python/src/seatvib, the `seatvib` command), editable: it reads
+# its data from python/src/seatvib/data and the FMUs from build/fmus (seatvib.resources). The
+# wheel (with the FMUs inside) is scripts/release.sh's, or `pip wheel .` after build_fmus.sh.
 "$VENV/bin/python" -m pip install --disable-pip-version-check --no-input -q --no-deps --no-build-isolation -e "$ROOT"
 # libcosimpy ships a prebuilt libcosimc.so: check that it loads and runs here.
 "$VENV/bin/python" - <<'PY'
