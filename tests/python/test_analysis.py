@@ -1,4 +1,4 @@
-"""Transmissibility and apparent mass measured THROUGH the FMUs (scripts/seatvib), compared with
+"""Transmissibility and apparent mass measured THROUGH the FMUs (the seatvib package), compared with
 the analytic frequency response of reference.json's A, Bu, Bw (open loop) and of A - Bu K with the
 gain K the controller FMU reports (closed loop, u = -Kp (q - T ub) - Kv q').
 

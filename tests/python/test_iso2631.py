@@ -1,4 +1,4 @@
-"""ISO 2631-1 frequency weightings and metrics of scripts/seatvib/iso2631.py (no FMU needed).
+"""ISO 2631-1 frequency weightings and metrics of seatvib.iso2631 (no FMU needed).
 
 The weighting factors below are ISO 2631-1:1997 Table 3 (principal weightings Wk, Wd, Wf) and
 Table 4 (additional weighting We), factors x 1000 at the nominal one-third-octave band

@@ -1,5 +1,5 @@
 """The controller's `pole_mode = optimised` (issue 15, part 2): a fixed gain designed offline by
-scripts/optimise_design.py for ISO 2631-1 comfort on bar B6 under the actuator limits of B7.
+scripts/generate/optimise_design.py for ISO 2631-1 comfort on bar B6 under the actuator limits of B7.
 
 References: the closed-loop poles, B1 (CONTROLLER.md's measure), B8 and the B9 population from
 tests/data/reference.json's A, Bu, Bw in numpy (reference_lti) with the gain the FMU reports;

@@ -358,7 +358,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--speed", type=float, default=20.0, help="vehicle speed [m/s] (default 20)")
     p.add_argument("--no-measure", action="store_true", help="analytic curves only (no FMU frequency sweeps)")
     p.add_argument("--resonance-table", type=Path, default=Path("build/results/resonance_table.md"),
-                   help="scripts/resonance_table.py's markdown output to include if present")
+                   help="scripts/generate/resonance_table.py's markdown output to include if present")
     p.set_defaults(fn=cmd_report)
 
     p = sub.add_parser("comfort", help="ISO 2631-1 comfort table on an ISO 8608 road, open vs closed loop")

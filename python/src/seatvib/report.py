@@ -194,7 +194,7 @@ def write_csv(path: Path, rows: list[dict]):
 
 
 def markdown_tables_to_html(text: str) -> str:
-    """A small renderer for the pipe tables and paragraphs of scripts/resonance_table.py's
+    """A small renderer for the pipe tables and paragraphs of scripts/generate/resonance_table.py's
     markdown output (no external dependency)."""
     out, table = [], []
 
@@ -392,7 +392,7 @@ the controller force is held over each step).</p>
 {html_table(modes)}
 {html_table(peaks)}
 {img('peaks_table', 'peak table')}
-{('<h3>Resonance table (scripts/resonance_table.py)</h3>' + external) if external else ''}
+{('<h3>Resonance table (scripts/generate/resonance_table.py)</h3>' + external) if external else ''}
 {img('resonance_transmissibility', 'resonance table transmissibility')}
 
 <h2>5. ISO 2631-1 frequency weightings</h2>
