@@ -1,4 +1,4 @@
-"""Transmissibility and apparent mass measured THROUGH the FMUs (scripts/seatvib), compared with
+"""Transmissibility and apparent mass measured THROUGH the FMUs (the seatvib package), compared with
 the analytic frequency response of reference.json's A, Bu, Bw (open loop) and of A - Bu K with the
 gain K the controller FMU reports (closed loop, u = -Kp (q - T ub) - Kv q').
 
@@ -29,7 +29,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import CONTROLLER_ID, HEAD, REPO, Q
+from support import CONTROLLER_ID, HEAD, REPO, Q
 from seatvib import cosim
 from seatvib.frequency import LOAD_CHANNELS, SEAT_DIRECTIONS, LinearModel
 

@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import reference_lti as rl
+from seatvib import lti as rl
 from closed_loop import (  # noqa: F401 - fixtures
     AMPLITUDE,
     DIRECTIONS,
@@ -43,7 +43,7 @@ from closed_loop import (  # noqa: F401 - fixtures
     start_loop,
     start_quiet,
 )
-from conftest import ACTUATORS, OUTPUTS, STATES, Reference
+from support import ACTUATORS, OUTPUTS, STATES, Reference
 from seatvib import master
 from seatvib.interface import SATURATED, SEAT_POSITIONS
 

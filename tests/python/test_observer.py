@@ -16,10 +16,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import reference_lti as rl
+from seatvib import lti as rl
 from closed_loop import fmus, make_controller, start_quiet  # noqa: F401 - fixtures
-from conftest import assert_logged, expect_refusal
-from observer_reference import (
+from support import assert_logged, expect_refusal
+from seatvib.observer import (
     ESTIMATES,
     NOISE_NAMES,
     POLE_IM,
@@ -171,7 +171,7 @@ def test_b9_population_stays_stable(reference_loop, lti):
 
 
 def _zoh(a, b, h):
-    from observer_reference import expm_hold
+    from seatvib.observer import expm_hold
 
     return expm_hold(a, b, h)
 
@@ -470,7 +470,7 @@ def test_start_time_and_model_exchange(fmus):
     md = cosim.model_description(fmus.ctrl_path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     for feedback in (1, 2):
-        from conftest import make_callbacks, new_log_sink
+        from support import make_callbacks, new_log_sink
 
         env, sink = new_log_sink()
         me = FMU2Model(guid=md.guid, unzipDirectory=cosim.extracted(fmus.ctrl_path),

@@ -1,5 +1,5 @@
 """The controller's `pole_mode = optimised` (issue 15, part 2): a fixed gain designed offline by
-scripts/optimise_design.py for ISO 2631-1 comfort on bar B6 under the actuator limits of B7.
+scripts/generate/optimise_design.py for ISO 2631-1 comfort on bar B6 under the actuator limits of B7.
 
 References: the closed-loop poles, B1 (CONTROLLER.md's measure), B8 and the B9 population from
 tests/data/reference.json's A, Bu, Bw in numpy (reference_lti) with the gain the FMU reports;
@@ -14,10 +14,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import reference_lti as rl
+from seatvib import lti as rl
 from closed_loop import fmus, make_controller, start_quiet  # noqa: F401 - fixtures
-from conftest import assert_logged, expect_refusal
-from observer_reference import run_skyhook
+from support import assert_logged, expect_refusal
+from seatvib.observer import run_skyhook
 from seatvib import cosim, iso2631
 from seatvib.comfort import B6_CHANNELS
 from seatvib.frequency import LinearModel as PyModel
