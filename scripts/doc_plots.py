@@ -2,7 +2,7 @@
 
     .venv/bin/python scripts/doc_plots.py [FMU.fmu ...]    (default: every build/fmus/*.fmu)
 
-Run by scripts/build_fmus.sh after `seatvib-fmu package`; the page documentation/index.html the
+Run by scripts/build_fmus.sh after each FMU crate's package entry (`cargo run -p <crate> --example package -- package`); the page documentation/index.html the
 packager writes shows the image (modelDescription/src/doc.rs). Each FMU is simulated with fmpy
 (seatvib.cosim) with its default parameters and a 1 ms communication step:
 

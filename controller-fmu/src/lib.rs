@@ -1,5 +1,5 @@
 //! The `PolePlacementController` FMU: the multivariable pole-placement controller of
-//! CONTROLLER.md as an FMI 2.0 Co-Simulation FMU.
+//! docs/controller.md as an FMI 2.0 Co-Simulation FMU.
 //!
 //! This crate is only the variable table and a thin [`Model`] implementation: the gain is
 //! designed at initialisation by `seatvib-control` from the controller's own copy of the plant
@@ -25,13 +25,13 @@ static POLE_MODE: EnumType = EnumType {
     items: &[
         (
             "rule",
-            "wn_i = pole_scale |lambda_i|, damping pole_damping (CONTROLLER.md section 3)",
+            "wn_i = pole_scale |lambda_i|, damping pole_damping (docs/controller.md section 3)",
         ),
         ("explicit", "the ten poles pole_re[i] + j pole_im[i]"),
         (
             "optimised",
             "a fixed gain minimising the B6 comfort under B7's actuator limits, designed on \
-             the default occupant (scripts/optimise_design.py); its poles are reported",
+             the default occupant (scripts/generate/optimise_design.py); its poles are reported",
         ),
     ],
 };
@@ -41,7 +41,7 @@ static PLACEMENT: EnumType = EnumType {
     items: &[
         (
             "modal",
-            "keep the body's damped mode shapes (CONTROLLER.md section 4; default)",
+            "keep the body's damped mode shapes (docs/controller.md section 4; default)",
         ),
         (
             "robust",
@@ -217,7 +217,7 @@ impl Model for Controller {
         "PolePlacementController",
         "Multivariable pole-placement controller for the 5-DOF seated body: relative \
                       displacement and absolute velocity feedback from seat actuators (Fx, Fz, \
-                      My), gain designed at initialisation by modal placement (CONTROLLER.md).",
+                      My), gain designed at initialisation by modal placement (docs/controller.md).",
         DefaultExperiment {
             start_time: 0.0,
             stop_time: 10.0,
@@ -595,7 +595,7 @@ pub fn documentation_html() -> String {
      best-conditioned eigenvectors instead (known to amplify cross-axis channels). The \
      achieved poles are verified to 1e-9 relative and reported as cl_pole_re/cl_pole_im; \
      the gain as K[row,column]. pole_mode = optimised instead applies a fixed gain chosen \
-     offline (scripts/optimise_design.py) for ISO 2631-1 comfort on a class-C road under the \
+     offline (scripts/generate/optimise_design.py) for ISO 2631-1 comfort on a class-C road under the \
      actuator limits, designed on the default occupant; its poles eig(A - Bu K) are \
      reported, and an occupant on which it is unstable is refused.</p>\n\
      <h2>Limits</h2><p>Full-state feedback assumes all five relative displacements and \

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PolePlacementController" instantiationToken="{2bee7597-d2d5-621a-8383-1fba7fa42440}" description="Multivariable pole-placement controller for the 5-DOF seated body: relative displacement and absolute velocity feedback from seat actuators (Fx, Fz, My), gain designed at initialisation by modal placement (CONTROLLER.md)." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PolePlacementController" instantiationToken="{c095f01c-0518-12e8-5058-d14d435b5260}" description="Multivariable pole-placement controller for the 5-DOF seated body: relative displacement and absolute velocity feedback from seat actuators (Fx, Fz, My), gain designed at initialisation by modal placement (docs/controller.md)." author="seatvib developers" version="0.1.0" copyright="seatvib developers" license="MIT OR Apache-2.0" generationTool="seatvib 0.1.0" generationDateAndTime="2026-01-01T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="PolePlacementController" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="PolePlacementController" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -99,12 +99,12 @@
     <Float64Type name="N.m.s/m" unit="N.m.s/m"/>
     <Float64Type name="rad/s2" unit="rad/s2"/>
     <EnumerationType name="PoleMode">
-      <Item name="rule" value="1" description="wn_i = pole_scale |lambda_i|, damping pole_damping (CONTROLLER.md section 3)"/>
+      <Item name="rule" value="1" description="wn_i = pole_scale |lambda_i|, damping pole_damping (docs/controller.md section 3)"/>
       <Item name="explicit" value="2" description="the ten poles pole_re[i] + j pole_im[i]"/>
-      <Item name="optimised" value="3" description="a fixed gain minimising the B6 comfort under B7&apos;s actuator limits, designed on the default occupant (scripts/optimise_design.py); its poles are reported"/>
+      <Item name="optimised" value="3" description="a fixed gain minimising the B6 comfort under B7&apos;s actuator limits, designed on the default occupant (scripts/generate/optimise_design.py); its poles are reported"/>
     </EnumerationType>
     <EnumerationType name="Placement">
-      <Item name="modal" value="1" description="keep the body&apos;s damped mode shapes (CONTROLLER.md section 4; default)"/>
+      <Item name="modal" value="1" description="keep the body&apos;s damped mode shapes (docs/controller.md section 4; default)"/>
       <Item name="robust" value="2" description="best-conditioned eigenvectors, Tits-Yang class (for comparison)"/>
     </EnumerationType>
     <EnumerationType name="Feedback">

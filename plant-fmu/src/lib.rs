@@ -1,4 +1,4 @@
-//! The `SeatedBody5DOF` plant FMU: the 5-DOF seated human body of SPEC.md as an FMI 2.0
+//! The `SeatedBody5DOF` plant FMU: the 5-DOF seated human body of docs/model.md as an FMI 2.0
 //! Co-Simulation FMU.
 //!
 //! This crate is only the variable table and a thin [`Model`] implementation over

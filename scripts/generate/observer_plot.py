@@ -4,10 +4,10 @@ and the B6 comfort table of the README.
 
 1. docs/observer_transmissibility.png: seat-to-head transmissibility (head fore-aft and vertical
    acceleration per seat acceleration, head pitch per seat displacement) for each seat input,
-   open loop, full-state feedback, the observer loop and the skyhook damper of CONTROLLER.md
+   open loop, full-state feedback, the observer loop and the skyhook damper of docs/controller.md
    section 5; curves: the sampled loops at h = 1 ms computed from seatvib/data/reference.json, the
    gain the controller FMU reports and the observer rebuilt with scipy
-   (tests/python/observer_reference.py); dots: the observer loop measured through the FMUs in
+   (python/src/seatvib/observer.py); dots: the observer loop measured through the FMUs in
    fmpy (seat sines of 5 mm / 5 mrad, steady state fitted after 4 s).
 2. The B6 table (class-C road at 20 m/s through the QuarterCarSeat FMU, 30 s, h = 1 ms,
    statistics from 2 s, ISO 2631-1 weighted rms, seeds 0-4): reductions against open loop for

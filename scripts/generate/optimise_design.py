@@ -1,6 +1,6 @@
 """Offline design of the controller's `pole_mode = optimised` gain (issue 15, part 2).
 
-The gain K (3 x 10, the law u = -Kp (q - T ub) - Kv q' of CONTROLLER.md section 2) is chosen
+The gain K (3 x 10, the law u = -Kp (q - T ub) - Kv q' of docs/controller.md section 2) is chosen
 by minimising the ISO 2631-1 weighted accelerations of bar B6 in the frequency domain, subject
 to the actuator limits of bar B7, on the default occupant (seatvib/data/reference.json):
 
@@ -19,7 +19,7 @@ to the actuator limits of bar B7, on the default occupant (seatvib/data/referenc
   sigma(My) <= 10 N m / 4.5, sigma(z1 - zs) <= 8.5 mm / 3.75, every closed-loop pole with
   Re < -0.5 1/s, on 60 occupants of bar B9's population (gain fixed) Re < -0.3 1/s, and bar B1 (every one of the 21 seat-to-output peaks over 0.2-20 Hz at least
   2.3 dB below open loop) as a penalty.
-- Start: the diagonal skyhook damper of CONTROLLER.md section 5 (Kp = 0, Kv = diag(564, 2285,
+- Start: the diagonal skyhook damper of docs/controller.md section 5 (Kp = 0, Kv = diag(564, 2285,
   72.5) on x1', z1', theta1'), which is a gain of this form. B8 (static seat-to-body gain = T)
   holds for every K of this form.
 
@@ -145,7 +145,7 @@ class Problem:
     def peaks(self, gain) -> np.ndarray:
         """(21,) peak transmissibilities over 0.2-20 Hz: inputs xs, zs, thetas; outputs the five
         DOFs and the head accelerations per seat acceleration (= head displacement per seat
-        displacement; CONTROLLER.md B1)."""
+        displacement; docs/controller.md B1)."""
         p = self.model.params
         H = np.array([[1.0, 0.0, p["nz"], p["hz"], 0.0], [0.0, 1.0, -p["nx"], -p["hx"], 0.0]])
         out = []

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Resonance table of the closed loop SeatedBody5DOF + PolePlacementController (fmpy).
 
-For each of the five open-loop natural frequencies (undamped, SPEC.md section 5, recomputed from
+For each of the five open-loop natural frequencies (undamped, docs/model.md section 5, recomputed from
 reference.json's K and M) and each seat direction (xs, zs: 5 mm; thetas: 5 mrad), runs
   - the closed loop plant + controller (seatvib.cosim.ClosedLoop, Gauss-Seidel, h = 1e-3, set
     up by tests/python/closed_loop.py; 6 s, steady state fitted over the last whole periods
@@ -87,7 +87,7 @@ def markdown(rows, lti, gain, freqs) -> str:
     text = (
         "### Resonance table: seat sine at the open-loop natural frequencies\n\n"
         "Seat sine 5 mm (xs, zs) or 5 mrad (thetas) at the undamped natural frequencies of "
-        "SPEC.md section 5; steady-state amplitudes of the five DOFs and of the head-centre "
+        "docs/model.md section 5; steady-state amplitudes of the five DOFs and of the head-centre "
         "accelerations, open loop (plant alone) and closed loop (plant + PolePlacementController, "
         "default design, fmpy master at h = 1 ms); peak actuator loads in the closed-loop steady "
         "state. 'resonant': the channel's open-loop transmissibility at that frequency is within "

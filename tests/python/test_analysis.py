@@ -36,7 +36,7 @@ from seatvib.frequency import LOAD_CHANNELS, SEAT_DIRECTIONS, LinearModel
 CHANNELS = Q + HEAD
 FREQS = np.geomspace(0.3, 20.0, 36)
 
-# SPEC.md section 5: apparent-mass peaks of the default set
+# docs/model.md section 5: apparent-mass peaks of the default set
 SPEC_PEAKS = [("zs", 4.77, 81.3), ("xs", 0.89, 124.9), ("xs", 2.16, 24.0)]
 
 
@@ -118,7 +118,7 @@ def test_controller_reports_its_poles(controller_fmu, ref):
 
 @pytest.mark.parametrize("direction,f_spec,mass_spec", SPEC_PEAKS)
 def test_apparent_mass_peaks_through_the_plant(plant_dir, ref, direction, f_spec, mass_spec, error_report):
-    """SPEC section 5's peaks: the analytic peak frequency, then the FMU measured there and at
+    """docs/model.md section 5's peaks: the analytic peak frequency, then the FMU measured there and at
     +-1/period (it must be a local maximum of the FMU's response too). Apparent mass = the force
     the seat applies to the body (-seat_F, seat_F being the body's load on the seat) per seat
     acceleration, magnitudes."""

@@ -2,7 +2,7 @@
 
 Resonance runs: a seat sine of 5 mm (xs, zs) or 5 mrad (thetas) at each of the five open-loop
 natural frequencies in each seat direction (15 runs). The frequencies are the UNDAMPED natural
-frequencies of SPEC.md section 5 (generalised eigenproblem of K and M: 0.9452, 2.4492, 3.7681,
+frequencies of docs/model.md section 5 (generalised eigenproblem of K and M: 0.9452, 2.4492, 3.7681,
 6.1743, 8.9778 Hz), recomputed here from reference.json's K and M.
 
 What the prediction is, and why it is the discrete one. The master loop (seatvib.master.ClosedLoop,

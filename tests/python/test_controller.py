@@ -1,8 +1,8 @@
-"""The PolePlacementController FMU against CONTROLLER.md and an independent numpy/scipy reference.
+"""The PolePlacementController FMU against docs/controller.md and an independent numpy/scipy reference.
 
-References: the numbers printed in the project spec CONTROLLER.md (copied below) and numpy/scipy
-computations on tests/data/reference.json's A, Bu, Bw, M, K, C (reference_lti.py); nothing
-is taken from the project's Rust code. The bars B1, B2, B3, B8 of CONTROLLER.md section 6 are
+References: the numbers printed in the project spec docs/controller.md (copied below) and numpy/scipy
+computations on python/src/seatvib/data/reference.json's A, Bu, Bw, M, K, C (reference_lti.py); nothing
+is taken from the project's Rust code. The bars B1, B2, B3, B8 of docs/controller.md section 6 are
 computed from the gain the FMU reports, with the closed loop
     u = -Kp (q - T ub) - Kv q' = -K x + Kp T ub,
     x' = (A - Bu K) x + (Bw + Bu Kp T [I 0]) w,   w = [ub; ub'].
@@ -24,7 +24,7 @@ from seatvib.cosim import controller_gain, controller_poles
 
 pytestmark = pytest.mark.timeout(120)
 
-# ---- CONTROLLER.md section 5 (default model, scale 1.2, zeta 0.75), copied as printed ----------
+# ---- docs/controller.md section 5 (default model, scale 1.2, zeta 0.75), copied as printed ----------
 K_DOC = np.array(
     [
         [5015.9, 7496.3, -479.3, -263.89, 2267.9, 746.72, 185.28, 113.71, -38.578, 66.327],
@@ -94,13 +94,13 @@ def test_default_gain_equals_controller_md(default_ctrl):
     print(f"max relative deviation from the printed matrix: {rel.max():.2e}")
     bad = np.argwhere(rel > 1e-4)
     assert bad.size == 0, "entries off by more than 1e-4 relative: " + ", ".join(
-        f"K[{r + 1},{c + 1}] = {K[r, c]:.6g} (CONTROLLER.md {K_DOC[r, c]:.5g})" for r, c in bad
+        f"K[{r + 1},{c + 1}] = {K[r, c]:.6g} (docs/controller.md {K_DOC[r, c]:.5g})" for r, c in bad
     )
     assert np.linalg.norm(K) == pytest.approx(K_DOC_FROBENIUS, rel=5e-4)
 
 
 def test_default_gain_equals_numpy_modal_recipe(default_ctrl, lti):
-    """Beyond the printed 5 digits: CONTROLLER.md section 4 re-implemented in numpy."""
+    """Beyond the printed 5 digits: docs/controller.md section 4 re-implemented in numpy."""
     K = controller_gain(default_ctrl)
     K_np = lti.modal_gain(lti.rule_poles(1.2, 0.75)[0::2])
     err = np.linalg.norm(K - K_np) / np.linalg.norm(K_np)
@@ -130,7 +130,7 @@ def test_reported_poles_equal_controller_md_and_eig(default_ctrl, lti):
     assert rl.match_poles(poles, lti.rule_poles(1.2, 0.75)).max() <= 1e-9
 
 
-# ---- 3. the bars of CONTROLLER.md section 6 from the reported gain -----------------------------------
+# ---- 3. the bars of docs/controller.md section 6 from the reported gain -----------------------------------
 
 
 def test_bars_b1_b2_b3_b8(default_ctrl, lti):
@@ -177,7 +177,7 @@ def test_controller_md_transmissibilities(default_ctrl, lti):
         i, j = rl.OUTPUTS7.index(out), rl.SEAT.index(seat)
         ol = lti.transmissibility(None, [f])[0, i, j]
         cl = lti.transmissibility(K, [f])[0, i, j]
-        print(f"{out}/{seat} at {f} Hz: {ol:.4f} -> {cl:.4f} (CONTROLLER.md {ol_doc} -> {cl_doc})")
+        print(f"{out}/{seat} at {f} Hz: {ol:.4f} -> {cl:.4f} (docs/controller.md {ol_doc} -> {cl_doc})")
         assert ol == pytest.approx(ol_doc, rel=5e-3), f"open loop {out}/{seat} at {f} Hz"
         assert cl == pytest.approx(cl_doc, rel=5e-3), f"closed loop {out}/{seat} at {f} Hz"
 
@@ -220,7 +220,7 @@ def test_robust_placement_places_the_poles_with_another_gain(make_controller, lt
     print(f"robust: |K| = {np.linalg.norm(K_r):.4g}, |K_r - K_modal|/|K_modal| = {diff:.3f}, "
           f"worst channel change {change.max():+.2f} dB")
     assert diff > 1e-2, "robust placement gave the modal gain"
-    # CONTROLLER.md section 1: the best-conditioned eigenvectors amplify cross-axis channels
+    # docs/controller.md section 1: the best-conditioned eigenvectors amplify cross-axis channels
     assert change.max() > 0.0, "robust placement is documented to fail B1"
 
 

@@ -1,4 +1,4 @@
-"""The documentation. The FMUs': each .fmu carries documentation/index.html (seatvib-fmu package,
+"""The documentation. The FMUs': each .fmu carries documentation/index.html (the FMU crate's package entry,
 modelDescription/src/doc.rs) with the variable table and a reference-run plot,
 documentation/reference_run.png (added by scripts/doc_plots.py, run by scripts/build_fmus.sh),
 and the rewritten archive still validates clean with fmpy. The repository's: README.md and

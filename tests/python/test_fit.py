@@ -346,7 +346,7 @@ def test_controller_bar_b8_on_the_calibrated_occupant(controller_fmu):
 
 
 def test_controller_bar_b1_on_the_calibrated_occupant(controller_fmu):
-    """CONTROLLER.md bar B1 with the gain the controller FMU designs on the preset: every one of
+    """docs/controller.md bar B1 with the gain the controller FMU designs on the preset: every one of
     the 21 transmissibility peaks >= 2 dB lower closed loop than open loop."""
     lti, K = _calibrated_design(controller_fmu)
     change, ol, cl = rl.peak_changes_db(lti, K, rl.band(2001))

@@ -10,7 +10,7 @@ instant: the solver integrates the true smooth input.
 Reference (independent of the code under test): for x' = A x + B v(t) with v(t) = sum_k
 Re(V_k e^{j w_k t}), the exact solution is x(t) = x_p(t) + e^{A t} (x(0) - x_p(0)) with the
 particular solution x_p(t) = sum_k Re((j w_k I - A)^{-1} B V_k e^{j w_k t}); A, B from
-tests/data/reference.json, e^{A t} by scipy's expm.
+python/src/seatvib/data/reference.json, e^{A t} by scipy's expm.
 """
 
 from __future__ import annotations

@@ -5,7 +5,7 @@ in continuous-time mode.
 
 References independent of the code under test: the crossing time of a piecewise-linear input in
 closed form; the clipped law u = clip(-K (x - [T s; 0])) with the gain K the FMU reports
-(CONTROLLER.md section 2); the same FMU as Co-Simulation; and, for vehicle + plant + controller,
+(docs/controller.md section 2); the same FMU as Co-Simulation; and, for vehicle + plant + controller,
 a saturated monolithic model written here from seatvib.monolithic's vehicle and body matrices,
 integrated by scipy (DOP853, rtol 1e-12) with its own event location."""
 

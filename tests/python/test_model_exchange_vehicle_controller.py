@@ -3,7 +3,7 @@
 References independent of the code under test: the quarter car's A, B written out here from its
 documented equations (the FMU documentation / crates/vehicle/src/quarter_car.rs docstring) with
 the parameters read from the modelDescription start values; the controller's law
-u = -K (x - [T s; 0]) (CONTROLLER.md section 2) with the gain K the FMU reports. Plus central
+u = -K (x - [T s; 0]) (docs/controller.md section 2) with the gain K the FMU reports. Plus central
 finite differences through the FMU, and 0 where ModelStructure declares no dependency."""
 
 from __future__ import annotations

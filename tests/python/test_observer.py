@@ -1,10 +1,10 @@
 """The PolePlacementController in observer mode (feedback = observer): output feedback from
 seat accelerometers and seat load cells through a Kalman predictor (issue 15, part 1).
 
-References (observer_reference.py): the estimator rebuilt in numpy from tests/data/reference.json
+References (observer_reference.py): the estimator rebuilt in numpy from python/src/seatvib/data/reference.json
 and the documented formulas, its gain from scipy.linalg.solve_discrete_are; the sampled closed
 loop assembled from those matrices and the gain the FMU reports; the skyhook damper of
-CONTROLLER.md section 5 evaluated in numpy. Measured through the FMUs in fmpy: B6 (class-C
+docs/controller.md section 5 evaluated in numpy. Measured through the FMUs in fmpy: B6 (class-C
 road at 20 m/s through the QuarterCarSeat FMU, 30 s, h = 1 ms, statistics from 2 s, seeds 0-4)
 and B7 for open loop, full-state feedback, the observer (noise-free, and with 1 % sensor noise
 plus a 0.5 m/s2 accelerometer bias) and the skyhook damper; the estimate over 600 s with noise
@@ -112,12 +112,12 @@ def test_observer_poles_and_separation(make_controller, reference_loop, lti, gai
 
 
 def test_b1_and_b8_with_the_observer(reference_loop, lti, gain):
-    """B1 as CONTROLLER.md computes it, in continuous time: the loop with the observer's h -> 0
+    """B1 as docs/controller.md computes it, in continuous time: the loop with the observer's h -> 0
     limit (the Kalman-Bucy filter of the same noise densities; the FMU's discrete filter tends
     to it, its slowest poles agree to 1e-3 at h = 1 ms). At h = 1 ms the sampled loops (open,
     full state, observer) are compared too: the observer's peaks within 0.5 dB of full state's
     (the sampled loop itself misses B1 on head_az/zs already with full-state feedback, -0.6 dB:
-    held inputs, CONTROLLER.md B7's remark). B8 on the sampled loop."""
+    held inputs, docs/controller.md B7's remark). B8 on the sampled loop."""
     f = rl.band(3001)
     ol = lti.transmissibility(None, f).max(axis=0)
     full = lti.transmissibility(gain, f).max(axis=0)

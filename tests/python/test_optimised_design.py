@@ -1,9 +1,9 @@
 """The controller's `pole_mode = optimised` (issue 15, part 2): a fixed gain designed offline by
 scripts/generate/optimise_design.py for ISO 2631-1 comfort on bar B6 under the actuator limits of B7.
 
-References: the closed-loop poles, B1 (CONTROLLER.md's measure), B8 and the B9 population from
-tests/data/reference.json's A, Bu, Bw in numpy (reference_lti) with the gain the FMU reports;
-the skyhook damper of CONTROLLER.md section 5 evaluated in numpy (observer_reference); B6 and B7
+References: the closed-loop poles, B1 (docs/controller.md's measure), B8 and the B9 population from
+python/src/seatvib/data/reference.json's A, Bu, Bw in numpy (reference_lti) with the gain the FMU reports;
+the skyhook damper of docs/controller.md section 5 evaluated in numpy (observer_reference); B6 and B7
 measured through the FMUs in fmpy (class-C road at 20 m/s through the QuarterCarSeat FMU, one
 way, 30 s, h = 1 ms, statistics from 2 s): B6 on seeds 0-4 against open loop and the skyhook,
 B7 on seeds 0-9.

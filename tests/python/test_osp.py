@@ -2,7 +2,7 @@
 systems' OspSystemStructure.xml, and libcosim running them with variable-group connections.
 
 * Every FMU's ``<ID>_OspModelDescription.xml`` (the committed copy in modelDescription/ and the one
-  `seatvib-fmu package` writes next to the .fmu in build/fmus, byte-identical) validates against
+  the FMU crate's package entry writes next to the .fmu in build/fmus, byte-identical) validates against
   the OSP-IS 1.0 schema (tests/data/osp/OspModelDescription-1.0.1.xsd, lxml), and passes the
   OSP-IS rules the schema cannot express, checked here against the FMU's own modelDescription.xml
   (read by fmpy) independently of the Rust writer: every ref is a variable, with that variable's
@@ -173,7 +173,7 @@ def test_osp_model_description_is_shipped_valid_and_matches_the_fmu(fmu_id, omd_
     assert shipped.is_file(), f"{shipped} missing: scripts/build_fmus.sh writes it next to the .fmu"
     assert shipped.read_bytes() == committed.read_bytes(), (
         "build/fmus and the committed copy differ: rebuild (scripts/build_fmus.sh) or regenerate "
-        "(seatvib-fmu update-xml)")
+        "(cargo run -p <fmu crate> --example package -- update-xml)")
     doc = etree.parse(str(shipped))
     assert schema_errors(omd_schema, doc) == []
     md = cosim.model_description(fmu)

@@ -1,7 +1,7 @@
 """The packaged plant FMU SeatedBody5DOF.fmu, driven by fmpy (issue 2).
 
 References are independent of the project's Rust code: scipy's expm of reference.json's A, Bu, Bw
-for the numerics, SPEC section 3 for the derived outputs, the FMI 2.0 standard for the API.
+for the numerics, docs/model.md section 3 for the derived outputs, the FMI 2.0 standard for the API.
 """
 
 from __future__ import annotations

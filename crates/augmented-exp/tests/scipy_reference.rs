@@ -1,7 +1,7 @@
 //! [`hold_exponential`] against `scipy.linalg.expm`: the controller observer's zero-order hold
-//! at h = 1 ms (19 states, 6 inputs), whose F and G = [Ga, Gu] scripts/dare_reference.py
+//! at h = 1 ms (19 states, 6 inputs), whose F and G = [Ga, Gu] scripts/generate/dare_reference.py
 //! computed with scipy into tests/data/dare_reference.json, from the plant matrices A, Bw, Bu of
-//! tests/data/reference.json (the continuous model is rebuilt here as that script builds it:
+//! python/src/seatvib/data/reference.json (the continuous model is rebuilt here as that script builds it:
 //! x' = A x + Bw [ub; vb] + Bu u, ub' = vb, vb' = a - b, b' = 0; inputs [a; u]).
 
 use nalgebra::SMatrix;

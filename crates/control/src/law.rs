@@ -10,7 +10,7 @@ use crate::DesignError;
 /// The control law u = -Kp (q - T ub) - Kv q' with per-axis force/moment limits.
 ///
 /// `gain` = [Kp Kv] (3 x 10, rows Fx (N), Fz (N), My (N m); columns x1, z1, theta1, theta2, s3,
-/// then their rates), T the rigid-seat map of CONTROLLER.md section 2. `limits` are the
+/// then their rates), T the rigid-seat map of docs/controller.md section 2. `limits` are the
 /// magnitudes |Fx|, |Fz|, |My| at which each axis is clipped; `f64::INFINITY` means no limit.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ControlLaw {

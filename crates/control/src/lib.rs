@@ -2,7 +2,7 @@
 //! control law.
 //!
 //! What it is for: computing, from a [`seatvib_model::LinearModel`], the full-state gain
-//! K = [Kp Kv] (3 x 10) of the formulation of CONTROLLER.md section 2,
+//! K = [Kp Kv] (3 x 10) of the formulation of docs/controller.md section 2,
 //! `u = -Kp (q - T ub) - Kv q'` (relative displacement, absolute velocity, T the rigid-seat
 //! map), whose closed-loop poles are eig(A - Bu K); and evaluating that law at run time
 //! ([`ControlLaw`]) with per-axis actuator limits.
@@ -17,7 +17,7 @@
 //!   poles to a relative 1e-9; a [`Design`] is never returned unverified.
 //!
 //! - [`optimised_design`]: `pole_mode = optimised`, a fixed gain designed offline for comfort
-//!   on bar B6 under the actuator limits of B7 (`scripts/optimise_design.py`), its poles
+//!   on bar B6 under the actuator limits of B7 (`scripts/generate/optimise_design.py`), its poles
 //!   computed and reported.
 //!
 //! - [`solve_discrete_are`] / [`kalman_predictor`]: the discrete algebraic Riccati equation
@@ -68,7 +68,7 @@ pub const POLE_TOLERANCE: f64 = 1e-9;
 /// How the ten closed-loop poles are chosen.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum PoleSpec {
-    /// CONTROLLER.md section 3: open-loop mode i (upper-half-plane eigenvalue lambda_i)
+    /// docs/controller.md section 3: open-loop mode i (upper-half-plane eigenvalue lambda_i)
     /// gets wn_i = scale |lambda_i| and p_i = -damping wn_i + j wn_i sqrt(1 - damping^2),
     /// with its conjugate. Default scale 1.2, damping 0.75.
     Rule {
@@ -92,7 +92,7 @@ impl PoleSpec {
 /// Which closed-loop eigenvectors the gain realises.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Placement {
-    /// Keep the body's own damped mode shapes (CONTROLLER.md section 4). The default.
+    /// Keep the body's own damped mode shapes (docs/controller.md section 4). The default.
     Modal,
     /// Best-conditioned eigenvectors (Tits-Yang class), for comparison.
     Robust,
@@ -136,7 +136,7 @@ pub struct Design {
     pub max_pole_error: f64,
 }
 
-/// The pole rule of CONTROLLER.md section 3 applied to the open-loop modes of `model`.
+/// The pole rule of docs/controller.md section 3 applied to the open-loop modes of `model`.
 ///
 /// Returns [p_1, conj p_1, ..., p_5, conj p_5] with Im p_i > 0, mode i ordered by
 /// |lambda_i| as in `LinearModel::open_loop_poles`. Refuses a scale that is not finite and

@@ -1,4 +1,4 @@
-//! Modal placement (CONTROLLER.md section 4): closed-loop eigenvectors as close as the
+//! Modal placement (docs/controller.md section 4): closed-loop eigenvectors as close as the
 //! actuators allow, in the mass-weighted norm, to the body's own damped mode shapes.
 
 use nalgebra::{Complex, SMatrix, SVector};
@@ -123,7 +123,7 @@ pub(crate) fn stack(phi: &SVector<C64, 5>, p: C64) -> SVector<C64, 10> {
     col
 }
 
-/// Modal placement, CONTROLLER.md section 4.
+/// Modal placement, docs/controller.md section 4.
 ///
 /// `poles` is any valid set for [`check_explicit_poles`]; after canonical ordering (by |p|
 /// ascending) the i-th upper-half-plane pole is assigned to the i-th open-loop mode (modes

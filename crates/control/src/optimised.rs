@@ -1,8 +1,8 @@
 //! `pole_mode = optimised`: a fixed gain chosen offline by minimising the ISO 2631-1 weighted
 //! accelerations of bar B6 under the actuator limits of bar B7 (issue 15, part 2).
 //!
-//! The gain is designed on the default occupant (SPEC.md's parameter set) by
-//! `scripts/optimise_design.py` (run `.venv/bin/python scripts/optimise_design.py`; it prints
+//! The gain is designed on the default occupant (docs/model.md's parameter set) by
+//! `scripts/generate/optimise_design.py` (run `.venv/bin/python scripts/generate/optimise_design.py`; it prints
 //! [`OPTIMISED_GAIN`] in this form): the B6 road PSD through the quarter car and the exact
 //! closed-loop transfer functions, the five B6 channels' log ratios as the cost, sigma(Fz),
 //! sigma(Fx), sigma(My) and sigma(stroke) bounded (a peak proxy of 3.75-4.5 sigma for B7),
@@ -19,7 +19,7 @@ use crate::{Design, DesignError};
 
 /// K = [Kp Kv] of `pole_mode = optimised`, row-major (rows Fx N, Fz N, My N m; columns x1, z1,
 /// theta1, theta2, s3 relative to T ub, then their absolute rates), from
-/// `scripts/optimise_design.py`.
+/// `scripts/generate/optimise_design.py`.
 #[rustfmt::skip]
 pub const OPTIMISED_GAIN: [f64; 30] = [
     -1.298517598e+02, -2.736434822e+01, -4.279006399e+02, 7.400735821e+02, -5.624941532e+01, 7.451748546e+02, -2.499841827e+01, -1.190260422e+02, 4.430553525e+01, 1.537067006e+02,
@@ -53,7 +53,7 @@ pub fn optimised_design(model: &LinearModel) -> Result<Design, DesignError> {
     if !(worst.re < 0.0) {
         return Err(DesignError::new(format!(
             "pole_mode = optimised: the fixed gain (designed on the default occupant by \
-             scripts/optimise_design.py) gives an unstable closed loop on this occupant \
+             scripts/generate/optimise_design.py) gives an unstable closed loop on this occupant \
              (pole {}); use pole_mode = rule or explicit",
             fmt_c(worst)
         )));

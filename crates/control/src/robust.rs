@@ -228,7 +228,7 @@ fn update_pair(
 /// Accepts the same pole sets as [`check_explicit_poles`]. Chooses the closed-loop
 /// eigenvectors inside their admissible subspaces to make the eigenvector matrix as well
 /// conditioned as possible (maximal |det| of the normalised real eigenvector matrix), then
-/// K = -Re(W V^-1) as in modal placement. This is the comparison design of CONTROLLER.md
+/// K = -Re(W V^-1) as in modal placement. This is the comparison design of docs/controller.md
 /// section 1 ("well-conditioned is not well-isolating"), not the default. The achieved poles
 /// are verified by [`crate::design`], not here.
 pub fn robust_placement(

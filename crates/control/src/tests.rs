@@ -1,4 +1,4 @@
-//! Crate tests against the independent references of CONTROLLER.md section 5 and the
+//! Crate tests against the independent references of docs/controller.md section 5 and the
 //! structural facts of sections 2 and 4.
 
 use nalgebra::{Complex, SMatrix, SVector, Vector3};
@@ -19,7 +19,7 @@ fn default_poles(m: &LinearModel) -> [Complex<f64>; 10] {
     rule_poles(m, 1.2, 0.75).expect("default rule")
 }
 
-/// CONTROLLER.md section 5, upper-half-plane members, printed to 4 decimals.
+/// docs/controller.md section 5, upper-half-plane members, printed to 4 decimals.
 const REF_POLES: [(f64, f64); 5] = [
     (-5.3556, 4.7232),
     (-14.3734, 12.6761),
@@ -28,7 +28,7 @@ const REF_POLES: [(f64, f64); 5] = [
     (-48.2065, 42.5141),
 ];
 
-/// CONTROLLER.md section 5 gain matrix, printed to 5 significant digits.
+/// docs/controller.md section 5 gain matrix, printed to 5 significant digits.
 #[rustfmt::skip]
 const REF_GAIN: [[f64; 10]; 3] = [
     [5015.9, 7496.3, -479.3, -263.89, 2267.9, 746.72, 185.28, 113.71, -38.578, 66.327],
@@ -250,7 +250,7 @@ fn rule_validation() {
         Placement::Modal,
     ));
     assert!(e.contains("scale"), "{e}");
-    // the plateau of CONTROLLER.md section 3 designs fine
+    // the plateau of docs/controller.md section 3 designs fine
     for (s, z) in [(1.0, 0.7), (1.35, 0.8), (1.0, 0.8), (1.35, 0.7)] {
         let d = design(
             &m,

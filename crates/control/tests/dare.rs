@@ -1,7 +1,7 @@
 //! `solve_discrete_are`, `kalman_predictor` and the observer design against scipy
-//! (tests/data/dare_reference.json, written by scripts/dare_reference.py: scipy's
+//! (tests/data/dare_reference.json, written by scripts/generate/dare_reference.py: scipy's
 //! solve_discrete_are on two random problems and on the observer problem built independently in
-//! numpy from tests/data/reference.json).
+//! numpy from python/src/seatvib/data/reference.json).
 
 use nalgebra::SMatrix;
 use seatvib_control::observer::{kalman_problem, N_ESTIMATOR, N_MEASUREMENTS};
@@ -18,8 +18,9 @@ const PATH: &str = concat!(
 );
 
 fn reference() -> Value {
-    let text = std::fs::read_to_string(PATH)
-        .unwrap_or_else(|e| panic!("cannot read {PATH}: {e} (run scripts/dare_reference.py)"));
+    let text = std::fs::read_to_string(PATH).unwrap_or_else(|e| {
+        panic!("cannot read {PATH}: {e} (run scripts/generate/dare_reference.py)")
+    });
     serde_json::from_str(&text).expect("valid JSON")
 }
 

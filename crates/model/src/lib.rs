@@ -1,7 +1,7 @@
 //! The seated-body 5-DOF model of seatvib: parameters, matrices, exact discretisation.
 //!
 //! For: the parameter table with defaults, units and provenance ([`PARAMETERS`], [`Params`],
-//! validation with readable messages), the linearised plant of SPEC.md section 3
+//! validation with readable messages), the linearised plant of docs/model.md section 3
 //! ([`LinearModel`]: M, C, K, Kb, Cb, S and the state space A, B), its undamped natural
 //! frequencies and open-loop poles, head accelerations (at G2 or at a head measurement point,
 //! [`HeadPoint`]) and seat interface loads, and the exact

@@ -1,4 +1,4 @@
-//! The linearised model of SPEC section 3: matrices M, C, K, Kb, Cb, S and the state space.
+//! The linearised model of docs/model.md section 3: matrices M, C, K, Kb, Cb, S and the state space.
 
 use nalgebra::{Complex, SMatrix, SVector};
 
@@ -73,7 +73,7 @@ pub(crate) fn mat_vec_sum<const R: usize, const LD: usize, const C1: usize, cons
     }
 }
 
-/// Mass matrix M of SPEC section 3.
+/// Mass matrix M of docs/model.md section 3.
 pub(crate) fn mass_matrix(p: &Params) -> Mat5 {
     let mt = p.total_mass();
     let sx = p.first_moment_x();
@@ -141,7 +141,7 @@ fn seat_input_matrix(x: f64, z: f64, theta: f64) -> Mat5x3 {
 
 /// The rigid-seat map T (5x3, rows x1 z1 theta1 theta2 s3, columns xs zs thetas): the
 /// coordinates of a body that moves rigidly with the seat. It deforms no spring or damper:
-/// Ks T = Kb and C T = Cb (CONTROLLER.md section 2).
+/// Ks T = Kb and C T = Cb (docs/controller.md section 2).
 #[inline]
 pub fn rigid_seat_map() -> Mat5x3 {
     let mut t = Mat5x3::zeros();

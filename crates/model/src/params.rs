@@ -11,7 +11,7 @@ pub const MIN_INERTIA: f64 = 1e-3;
 /// Number of model parameters (the length of [`PARAMETERS`] and of [`Params::to_array`]).
 pub const N_PARAMS: usize = 26;
 
-/// Where a default parameter value comes from (SPEC section 4), for the documentation.
+/// Where a default parameter value comes from (docs/model.md section 4), for the documentation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Origin {
     /// Taken directly from published data (e.g. a segment-mass fraction).
@@ -48,7 +48,7 @@ impl fmt::Display for Origin {
 /// Static description of one model parameter: one row of [`PARAMETERS`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ParamInfo {
-    /// Parameter name as used in the FMU and in SPEC.md (e.g. "m1", "J1", "ktheta").
+    /// Parameter name as used in the FMU and in docs/model.md (e.g. "m1", "J1", "ktheta").
     pub name: &'static str,
     /// Default (start) value in SI units, equal to `reference.json`.
     pub default: f64,
@@ -361,7 +361,7 @@ fn refuse(parameter: &'static str, message: String) -> Result<(), ParamError> {
 const AXIS_NORM_TOLERANCE: f64 = 1e-9;
 
 impl Params {
-    /// The default parameter set of SPEC section 4 (75 kg male), equal to `reference.json`.
+    /// The default parameter set of docs/model.md section 4 (75 kg male), equal to `reference.json`.
     pub const DEFAULT: Params = Params {
         m1: PARAMETERS[0].default,
         m2: PARAMETERS[1].default,
@@ -462,7 +462,7 @@ impl Params {
         self.m1 + self.m2 + self.m3
     }
 
-    /// The mass the seat supports, kg: all of the model's masses, m1 + m2 + m3 (SPEC section
+    /// The mass the seat supports, kg: all of the model's masses, m1 + m2 + m3 (docs/model.md section
     /// 2: the vertical seat spring carries the preload m_t g; there is no backrest and no
     /// footrest, so nothing else carries any of the body). The same as [`Params::total_mass`].
     pub fn seated_mass(&self) -> f64 {
@@ -471,7 +471,7 @@ impl Params {
 
     /// The static load of the body on the seat at O at equilibrium, [Fx, Fz, My] in the
     /// plant's convention (X forward, Z up, pitch about +Y positive for a forward lean): the
-    /// preloads of SPEC section 2 as the body applies them to the seat,
+    /// preloads of docs/model.md section 2 as the body applies them to the seat,
     /// `[0, -m_t g, g (m1 d1x + m2 (nx + hx) + m3 vx)]` (N, N, N m): the weight pushes the seat
     /// down (-Z) and, acting forward of P1, tips it forward (+My). Add these to the plant's
     /// dynamic seat loads (`seat_Fx`, `seat_Fz`, `seat_My`) for the absolute load.
@@ -500,7 +500,7 @@ impl Params {
     /// - masses and inertias at least [`MIN_INERTIA`] (a plausibility floor);
     /// - g non-negative;
     /// - the viscera axis (ex, ez) a unit vector within 1e-9;
-    /// - the inverted-pendulum conditions of SPEC section 3: `ktheta + kh > g Sx` and
+    /// - the inverted-pendulum conditions of docs/model.md section 3: `ktheta + kh > g Sx` and
     ///   `kh > g m2 hz`;
     /// - the mass matrix M and the stiffness matrix K = Ks + Kg positive definite (the latter
     ///   is the exact open-loop stability condition, given positive damping).

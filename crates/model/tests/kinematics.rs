@@ -1,4 +1,4 @@
-//! Head acceleration and seat loads against the nonlinear kinematics of SPEC section 2.
+//! Head acceleration and seat loads against the nonlinear kinematics of docs/model.md section 2.
 
 use seatvib_model::{InputVec, LinearModel, Params, Vec10, Vec5};
 

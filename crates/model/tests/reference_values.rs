@@ -1,5 +1,5 @@
-//! The model against the independent reference values of tests/data/reference.json and
-//! SPEC.md section 5.
+//! The model against the independent reference values of python/src/seatvib/data/reference.json and
+//! docs/model.md section 5.
 
 mod common;
 
@@ -199,7 +199,7 @@ fn vertical_apparent_mass_equals_reference() {
     );
     assert!((peak - peak_ref).abs() <= 1e-5 * peak_ref);
     assert!((f_peak - f_ref).abs() <= 0.01);
-    // SPEC section 5: 81.3 kg at 4.77 Hz.
+    // docs/model.md section 5: 81.3 kg at 4.77 Hz.
     assert!((peak - 81.3).abs() <= 0.005 * 81.3);
     assert!((f_peak - 4.77).abs() <= 0.02);
 }

@@ -3,7 +3,7 @@
 //! A rigid body (mass m, pitch inertia J about its centre of gravity G) on a front and a rear
 //! axle, each an unsprung mass on a tyre spring (point contact, no tyre damping) under a
 //! suspension spring and damper. The front axle is a distance `a` ahead of G, the rear axle `b`
-//! behind it (wheelbase L = a + b). Positions from static equilibrium, SPEC.md section 1
+//! behind it (wheelbase L = a + b). Positions from static equilibrium, docs/model.md section 1
 //! signs: body heave `z` up, body pitch `theta` about +Y positive for a forward lean (nose
 //! down), so a body point a distance d ahead of G moves by `-d theta` vertically and a point a
 //! height h above G by `+h theta` fore-and-aft (linearised).
@@ -63,7 +63,8 @@ pub type HalfCarState = SVector<f64, HALF_CAR_STATES>;
 /// The half-car input vector type.
 pub type HalfCarInput = SVector<f64, HALF_CAR_INPUTS>;
 
-const TWO_B6: &str = "derived: both wheels of an axle lumped, 2 x the CONTROLLER.md B6 quarter car";
+const TWO_B6: &str =
+    "derived: both wheels of an axle lumped, 2 x the docs/controller.md B6 quarter car";
 
 /// The half-car parameters, in the order of [`HalfCarParams::from_values`].
 pub const HALF_CAR_PARAMETERS: [ParamSpec; N_HALF_CAR_PARAMS] = [
@@ -73,7 +74,7 @@ pub const HALF_CAR_PARAMETERS: [ParamSpec; N_HALF_CAR_PARAMS] = [
         unit: Some("kg"),
         kind: ParamKind::Real,
         description: "Sprung body mass",
-        source: "derived: 4 x the CONTROLLER.md B6 sprung mass (300 kg)",
+        source: "derived: 4 x the docs/controller.md B6 sprung mass (300 kg)",
     },
     ParamSpec {
         name: "body_pitch_inertia",

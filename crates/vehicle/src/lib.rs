@@ -13,7 +13,7 @@
 //! Not for: anything FMI (see the `quarter-car-fmu` and `half-car-fmu` crates, which wrap the
 //! simulators), the seated body (see `seatvib-model`) or ISO 2631 evaluation.
 //!
-//! Conventions (SPEC.md section 1): X forward, Z up, pitch about +Y positive for a forward
+//! Conventions (docs/model.md section 1): X forward, Z up, pitch about +Y positive for a forward
 //! lean (nose down); states are perturbations from static equilibrium with the occupant's
 //! weight carried; loads are the occupant's dynamic load on the seat. Plain Rust over
 //! fixed-size nalgebra matrices: nothing allocates after construction.

@@ -37,7 +37,7 @@ pub type QuarterCarB = SMatrix<f64, QUARTER_CAR_STATES, QUARTER_CAR_INPUTS>;
 /// The quarter-car state vector type.
 pub type QuarterCarState = SVector<f64, QUARTER_CAR_STATES>;
 
-const B6: &str = "CONTROLLER.md section 6, B6 quarter car";
+const B6: &str = "docs/controller.md section 6, B6 quarter car";
 
 /// The quarter-car parameters, in the order of [`QuarterCarParams::from_values`].
 pub const QUARTER_CAR_PARAMETERS: [ParamSpec; N_QUARTER_CAR_PARAMS] = [

@@ -315,7 +315,7 @@ pub const ROAD_PARAMETERS: [ParamSpec; N_ROAD_PARAMS] = [
         unit: None,
         kind: ParamKind::Enumeration(ROAD_CLASS_TYPE),
         description: "ISO 8608 road class A..H: Gd(n0) = 16e-6 * 4^(class index) m3",
-        source: "class C: CONTROLLER.md B6",
+        source: "class C: docs/controller.md B6",
     },
     ParamSpec {
         name: "speed",
@@ -323,7 +323,7 @@ pub const ROAD_PARAMETERS: [ParamSpec; N_ROAD_PARAMS] = [
         unit: Some("m/s"),
         kind: ParamKind::Real,
         description: "Vehicle speed: road distance = speed * time (> 0 in iso8608 and bump modes)",
-        source: "20 m/s: CONTROLLER.md B6",
+        source: "20 m/s: docs/controller.md B6",
     },
     ParamSpec {
         name: "seed",

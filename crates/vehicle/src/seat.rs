@@ -1,6 +1,6 @@
 //! The seat port: what every vehicle model gives the seated body, and what it takes back.
 //!
-//! Signs as SPEC.md section 1: X forward, Z up, pitch about +Y positive for a forward lean
+//! Signs as docs/model.md section 1: X forward, Z up, pitch about +Y positive for a forward lean
 //! (nose down). All quantities are perturbations from the static equilibrium in which the
 //! occupant's weight is already carried.
 

@@ -433,7 +433,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--fit", required=True, metavar="NAMES",
                    help="comma-separated parameters to fit (any of the 26 model parameters, head_point_x, head_point_z)")
     p.add_argument("--target", action="append", metavar="SPEC",
-                   help="iso5982, am-band, b1 (CONTROLLER.md bar B1 of the default controller designed on the candidate), "
+                   help="iso5982, am-band, b1 (docs/controller.md bar B1 of the default controller designed on the candidate), "
                         "two-peaks[:QUANTITY] (two local peaks below 3 Hz, default apparent_mass_x), "
                         "keep:QUANTITY or QUANTITY=FILE.csv, each optionally @WEIGHT[,PHASE_WEIGHT] "
                         "(repeatable; default iso5982 and am-band). QUANTITY: apparent_mass_z, apparent_mass_x, "

@@ -1,6 +1,6 @@
 """ISO 2631-1 comfort on a road run, shared by `seatvib comfort` / `report` and `seatvib sweep`:
 the evaluated channels and the actuator and stroke summary of a closed-loop record
-(CONTROLLER.md section 6, bars B6 and B7)."""
+(docs/controller.md section 6, bars B6 and B7)."""
 
 from __future__ import annotations
 

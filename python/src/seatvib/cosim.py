@@ -121,7 +121,7 @@ def road_seat_motion(duration: float, h: float, speed: float = 20.0, road_class:
     / h): an ISO 8608 road of `road_class` at `speed` m/s (profile `seed`) through the
     QuarterCarSeat FMU (`vehicle`: "quarter" in the FMU folder `fmus`, or a path to a seat-port
     FMU with the same road parameters), run alone and one way: the seat load stays 0, so the seat
-    moves with the sprung mass on the FMU's default stiff seat mount (CONTROLLER.md B6). The
+    moves with the sprung mass on the FMU's default stiff seat mount (docs/controller.md B6). The
     columns are the FMU's seat_x ... seat_pitch_rate (exact at the sample instants: the FMU
     discretises exactly, the road with a first-order hold), road_z_front and seat_az.
     `vehicle_params` overrides other FMU parameters. The car starts at rest in equilibrium and

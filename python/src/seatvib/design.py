@@ -1,6 +1,6 @@
 """The controller's design rule in Python, for fitting an occupant the controller must still serve.
 
-CONTROLLER.md sections 3 and 4, on a `seatvib.frequency.LinearModel`: the pole rule (each
+docs/controller.md sections 3 and 4, on a `seatvib.frequency.LinearModel`: the pole rule (each
 open-loop mode's natural frequency times ``scale``, damping ratio ``zeta``) and the modal
 placement (each target pole keeps the mass-weighted closest achievable shape to the damped
 open-loop eigenvector of its mode), giving K = [Kp Kv] (3 x 10) as the PolePlacementController
@@ -40,7 +40,7 @@ def rule_poles(model: LinearModel, scale: float = 1.2, zeta: float = 0.75) -> np
 
 
 def modal_gain(model: LinearModel, poles_upper) -> np.ndarray:
-    """K (3 x 10) of the modal placement of CONTROLLER.md section 4 for the upper-half-plane
+    """K (3 x 10) of the modal placement of docs/controller.md section 4 for the upper-half-plane
     target poles `poles_upper` (one per open-loop mode, in the order of `rule_poles`)."""
     lam, vec = _upper_modes(model.A)
     S = np.zeros((5, 3))

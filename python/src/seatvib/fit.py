@@ -16,7 +16,7 @@ Targets
   non-moving mass: `fairley_griffin` over the non-moving-mass fractions 0-0.28 spans the
   published band (normalised peak 1.32-1.49 at 4.1-4.3 Hz). The target is the band itself:
   inside it the residual is zero; the model is normalised by its own 0.5 Hz value;
-* ``b1``: bar B1 of CONTROLLER.md for the default controller designed on the candidate (every
+* ``b1``: bar B1 of docs/controller.md for the default controller designed on the candidate (every
   one of the 21 closed-loop transmissibility peaks at least 2 dB, plus a margin, below the
   open-loop one; `ControllerBarTarget`, `seatvib.design`): zero residual when met;
 * ``two-peaks[:QUANTITY]``: QUANTITY (default apparent_mass_x) keeps two local peaks below
@@ -78,7 +78,7 @@ DEFAULT_N_FREQ = 60  # log-spaced frequencies of the built-in targets
 
 def check_params(p: dict) -> str | None:
     """None if the plant would accept the parameter set `p` at fmi2ExitInitializationMode,
-    else the reason. The rules of the plant's validation (SPEC section 3, README "Numerics"),
+    else the reason. The rules of the plant's validation (docs/model.md section 3, README "Numerics"),
     in its order."""
     for k in FITTABLE:
         v = p.get(k, 0.0)
@@ -312,7 +312,7 @@ def apparent_mass_band_target(weight: float = 1.0, n: int = DEFAULT_N_FREQ,
 
 @dataclass
 class ControllerBarTarget:
-    """Bar B1 of CONTROLLER.md as a fit target (``b1``): the default controller design
+    """Bar B1 of docs/controller.md as a fit target (``b1``): the default controller design
     (`seatvib.design.rule_gain`, pole rule `scale`, `zeta`) on the candidate occupant must lower
     the peak of each of the 21 transmissibility channels by at least 2 dB. Residuals: per
     channel the excess of its change over ``-2 dB - margin_db`` (zero when met), in nepers,
@@ -496,7 +496,7 @@ def keep_target(quantity: str, params: dict | None = None, weight: float = 1.0,
 
 
 def parse_target(spec: str, start: dict | None = None, phase_weight: float = 1.0) -> Target:
-    """`iso5982`, `am-band`, `b1` (CONTROLLER.md bar B1 for the default controller designed on
+    """`iso5982`, `am-band`, `b1` (docs/controller.md bar B1 for the default controller designed on
     the candidate, `ControllerBarTarget`), `keep:QUANTITY` (its response in the start set
     `start`) or `QUANTITY=FILE.csv`, each optionally `@WEIGHT` or `@WEIGHT,PHASE_WEIGHT` (the phase
     residuals' weight relative to the modulus ones; default `phase_weight`)."""
@@ -607,7 +607,7 @@ def _apply(params: dict, names, values) -> dict:
 def fit(targets, names, start: dict | None = None, bounds: dict | None = None,
         validator=None, max_nfev: int = 2000, tol: float = 1e-12) -> FitResult:
     """Fits the parameters `names` (a subset of FITTABLE) to `targets` from `start` (default:
-    SPEC defaults from tests/data/reference.json via the plant's start values; head point 0).
+    SPEC defaults from python/src/seatvib/data/reference.json via the plant's start values; head point 0).
     `bounds`: {name: (lo, hi)} overriding `default_bounds`. `validator`: None (`check_params`,
     the plant's rules) or a callable p -> None | reason (e.g. `FmuValidator`)."""
     names = list(names)
@@ -697,7 +697,7 @@ def standard_errors(J: np.ndarray, r: np.ndarray, active=None) -> np.ndarray:
 
 
 def default_params() -> dict:
-    """The SPEC default occupant (tests/data/reference.json's parameters, which equal the plant
+    """The SPEC default occupant (python/src/seatvib/data/reference.json's parameters, which equal the plant
     FMU's start values) with the head point at G2."""
     import json
 

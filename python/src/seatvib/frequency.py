@@ -1,4 +1,4 @@
-"""The linearised 5-DOF seated body of SPEC.md (section 3) in Python, and its frequency responses.
+"""The linearised 5-DOF seated body of docs/model.md (section 3) in Python, and its frequency responses.
 
 This is an independent implementation of the SPEC formulas (no number comes from the project's
 Rust code): `LinearModel.from_params` builds M, C, K, Kb, Cb, S and the state space
@@ -8,7 +8,7 @@ seatvib/data/reference.json (copied from the project spec; tests/data/README.md)
 
 Frequency responses are per unit seat *displacement* amplitude in one seat direction j (0 xs,
 1 zs, 2 thetas) with the consistent rate: ``w = [e_j; s e_j]``. The closed loop is the
-controller's law ``u = -Kp (q - T ub) - Kv q' = -K x + Kp T ub`` (CONTROLLER.md section 2), so
+controller's law ``u = -Kp (q - T ub) - Kv q' = -K x + Kp T ub`` (docs/controller.md section 2), so
 
     open loop:    X(s) = (sI - A)^-1 Bw [e_j; s e_j]
     closed loop:  X(s) = (sI - A + Bu K)^-1 (Bw [e_j; s e_j] + Bu Kp T e_j)
@@ -53,7 +53,7 @@ from .resources import REFERENCE_JSON
 SEAT_DIRECTIONS = ["xs", "zs", "thetas"]
 OUTPUT_CHANNELS = Q_NAMES + ["head_x", "head_z"]
 
-# Rigid-seat map (CONTROLLER.md section 2): rows x1 z1 theta1 theta2 s3, columns xs zs thetas.
+# Rigid-seat map (docs/controller.md section 2): rows x1 z1 theta1 theta2 s3, columns xs zs thetas.
 T_MAP = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 1], [0, 0, 0]], dtype=float)
 
 # The independent reference values the tests compare against (packaged; provenance:
@@ -81,7 +81,7 @@ class LinearModel:
     # ---- construction ------------------------------------------------------------------------
     @classmethod
     def from_params(cls, params: dict) -> "LinearModel":
-        """SPEC.md section 3, term by term. `params` needs the 26 PARAMETERS; the head-point
+        """docs/model.md section 3, term by term. `params` needs the 26 PARAMETERS; the head-point
         offsets HEAD_POINT_PARAMETERS are optional (default 0: the head centre G2)."""
         p = {k: float(params[k]) for k in PARAMETERS}
         p.update({k: float(params.get(k, 0.0)) for k in HEAD_POINT_PARAMETERS})
@@ -300,7 +300,7 @@ def mode_table(model: LinearModel, gain: np.ndarray | None = None) -> list[dict]
 
 def peak_table(model: LinearModel, gain: np.ndarray, lo: float = 0.2, hi: float = 20.0, n: int = 300) -> list[dict]:
     """Peak seat-displacement transmissibility of each (input, output) channel over [lo, hi] Hz,
-    open loop and closed loop, and the change in dB (CONTROLLER.md bar B1 uses these 21 channels)."""
+    open loop and closed loop, and the change in dB (docs/controller.md bar B1 uses these 21 channels)."""
     f = np.geomspace(lo, hi, n)
     rows = []
     for j, d in enumerate(SEAT_DIRECTIONS):

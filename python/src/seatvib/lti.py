@@ -6,7 +6,7 @@ tests/data/README.md) (A, Bu, Bw, M, K, C and the
 parameters) and from a gain matrix K = [Kp Kv] (3 x 10) that the caller supplies (usually the one
 the controller FMU reports), never from the project's Rust code.
 
-Conventions (CONTROLLER.md sections 2 and 5):
+Conventions (docs/controller.md sections 2 and 5):
 - state x = [q; q'], q = [x1 z1 theta1 theta2 s3]; seat w = [ub; ub'], ub = [xs zs thetas].
 - law u = -Kp (q - T ub) - Kv q' = -K x + Kp T ub, so the closed loop is
       x' = (A - Bu K) x + (Bw + Bu Kp T [I 0]) w.
@@ -160,7 +160,7 @@ class Lti:
         gain = np.zeros((3, 10)) if gain is None else np.asarray(gain, dtype=float)
         return np.linalg.eigvals(Ad - Bud @ gain)
 
-    # ---- CONTROLLER.md section 4, in numpy (an independent re-implementation) -----------------
+    # ---- docs/controller.md section 4, in numpy (an independent re-implementation) -----------------
     def rule_poles(self, scale: float = 1.2, zeta: float = 0.75) -> np.ndarray:
         """[p1, conj p1, ..., p5, conj p5] of the pole rule (section 3)."""
         out = []

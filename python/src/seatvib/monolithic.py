@@ -13,11 +13,11 @@ Pieces (none of them taken from the project's Rust code):
       m_f z_f'' = k_f (z_s - z_f) + c_f (z_s' - z_f') + seat_Fz
 
   with seat_z = z_f, seat_vz = z_f' (seat_x = seat_pitch = 0);
-* the seated body: A, Bu, Bw of tests/data/reference.json (x' = A x + Bw w + Bu u) and its
-  seat loads (SPEC.md section 3) ``L = [kx (x1-xs) + cx (x1'-xs') - Fx, kz (z1-zs) + cz (z1'-zs')
+* the seated body: A, Bu, Bw of python/src/seatvib/data/reference.json (x' = A x + Bw w + Bu u) and its
+  seat loads (docs/model.md section 3) ``L = [kx (x1-xs) + cx (x1'-xs') - Fx, kz (z1-zs) + cz (z1'-zs')
   - Fz, ktheta (theta1-thetas) + ctheta (theta1'-thetas') - My]`` with the parameters of
   reference.json;
-* the controller's law ``u = -K x + Kp T ub`` (CONTROLLER.md section 2) with the gain K the
+* the controller's law ``u = -K x + Kp T ub`` (docs/controller.md section 2) with the gain K the
   controller FMU reports (K[row,column]); K = 0 is the open loop.
 
 With s = C_s x_v the seat motion, the loads L = C_l x + D_l s - u and u = -K x + Kp T s_pos::
@@ -84,7 +84,7 @@ class Body:
         return C, D
 
     def head(self) -> np.ndarray:
-        """(2x5): [head_ax, head_az] = H q'' (linearised, as in CONTROLLER.md section 5)."""
+        """(2x5): [head_ax, head_az] = H q'' (linearised, as in docs/controller.md section 5)."""
         p = self.p
         return np.array([[1, 0, p["nz"], p["hz"], 0], [0, 1, -p["nx"], -p["hx"], 0]], float)
 

@@ -268,7 +268,7 @@ def run_observer_loop(plant: cosim.Slave, ctrl: cosim.Slave, seat: np.ndarray, a
 
 
 def run_skyhook(plant: cosim.Slave, seat: np.ndarray, h: float, c=(564.0, 2285.0, 72.5)) -> cosim.Record:
-    """The diagonal skyhook damper of CONTROLLER.md section 5 (Fx = -564 x1', Fz = -2285 z1',
+    """The diagonal skyhook damper of docs/controller.md section 5 (Fx = -564 x1', Fz = -2285 z1',
     My = -72.5 theta1', absolute rates), evaluated here in numpy from the plant's rates at t_i
     and applied over step i (the same Gauss-Seidel order as the FMU controller)."""
     n = len(seat)

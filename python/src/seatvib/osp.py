@@ -2,7 +2,7 @@
 native system format) with variable-group connections.
 
 Every FMU ships its OSP-IS variable groups next to it as ``<modelName>_OspModelDescription.xml``
-(written by ``seatvib-fmu package`` from the FMU crate's ``osp::VARIABLE_GROUPS``; the seat port as
+(written by ``cargo run -p <fmu crate> --example package -- package`` from the FMU crate's ``osp::VARIABLE_GROUPS``; the seat port as
 one power bond per degree of freedom, ``seat_port_x``, ``seat_port_z`` (LinearMechanicalPort:
 force and velocity), ``seat_pitch_port`` (AngularMechanicalPort: moment and pitch rate), the seat
 displacements, the actuator port, the body's states). libcosim reads that file next to each FMU

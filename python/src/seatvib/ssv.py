@@ -15,7 +15,7 @@ declares every unit used as an ``ssc:Unit`` with its SI ``ssc:BaseUnit`` exponen
   express: the namespace, unique parameter names, finite Real values and that every unit a
   parameter names is declared in ``ssv:Units``.
 
-seatvib/data/presets/ (``seatvib.resources.presets()``; a checkout's presets/ links there) holds two: ``spec-default.ssv`` (the FMU's own start values, SPEC section 4) and
+seatvib/data/presets/ (``seatvib.resources.presets()``; a checkout's presets/ links there) holds two: ``spec-default.ssv`` (the FMU's own start values, docs/model.md section 4) and
 ``iso5982-mean.ssv`` (calibrated by ``seatvib fit`` against ISO 5982 and Fairley & Griffin).
 """
 

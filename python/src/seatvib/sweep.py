@@ -4,7 +4,7 @@ A sample scales the occupant (masses and inertias m1 m2 m3 J1 J2 by `mass_scale`
 kx kz ktheta kh kv by `stiffness_scale`, dampers by `damping_scale`) and sets the controller's
 pole rule (`pole_scale`, `pole_damping`). With ``design="nominal"`` (default) the controller is
 designed on the nominal occupant (its gains stay fixed while the occupant varies: a robustness
-study, CONTROLLER.md B9); with ``design="matched"`` it is designed on the sampled occupant.
+study, docs/controller.md B9); with ``design="matched"`` it is designed on the sampled occupant.
 
 `run_sample` is one task: it runs the FMUs (in its own process on a Dask worker; each worker
 extracts the FMUs once into its temporary folder) and returns plain floats:

@@ -610,7 +610,7 @@ pub mod osp;
 /// the equations, the road, the parameters with their defaults and where they come from.
 pub fn documentation_html() -> String {
     format!(
-        "<h2>Conventions and the seat port</h2>\n<p>SPEC.md section 1 signs: X forward, Z up, \
+        "<h2>Conventions and the seat port</h2>\n<p>docs/model.md section 1 signs: X forward, Z up, \
          pitch about +Y positive for a forward lean (nose down). All states are perturbations \
          from the static equilibrium in which the occupant's weight is carried. Outputs \
          seat_x, seat_z, seat_pitch, seat_vx, seat_vz, seat_pitch_rate (wire to the plant's \
@@ -642,7 +642,7 @@ pub fn documentation_html() -> String {
          keeps the FMU exact for any step size and lets a road source supply two tracks; to \
          model one track, feed road_z_rear_input with road_z delayed by wheelbase / \
          speed.</p>\n\
-         <h2>Defaults</h2>\n<p>A mid-size car: the CONTROLLER.md B6 quarter car lumped per \
+         <h2>Defaults</h2>\n<p>A mid-size car: the docs/controller.md B6 quarter car lumped per \
          axle (body 4 x 300 kg, each axle 2 x the quarter car's unsprung mass, springs, \
          dampers and tyres), wheelbase 2.7 m with G 1.2 m behind the front axle (assumed), \
          pitch inertia from a dynamic index J / (m a b) = 1 (assumed), ride frequencies about \

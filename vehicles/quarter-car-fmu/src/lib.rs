@@ -464,7 +464,7 @@ pub mod osp;
 /// the equations, the road, the parameters with their defaults and where they come from.
 pub fn documentation_html() -> String {
     format!(
-        "<h2>Conventions and the seat port</h2>\n<p>SPEC.md section 1 signs: X forward, Z up, \
+        "<h2>Conventions and the seat port</h2>\n<p>docs/model.md section 1 signs: X forward, Z up, \
          pitch about +Y positive for a forward lean. All states are perturbations from the \
          static equilibrium in which the occupant's weight is carried. Outputs seat_x, seat_z, \
          seat_pitch, seat_vx, seat_vz, seat_pitch_rate (wire to the plant's inputs of the same \
@@ -486,7 +486,7 @@ pub fn documentation_html() -> String {
          F (1/k_t + 1/k_s + 1/k_f).</p>\n\
          <h2>Seat suspension</h2>\n<p>The default seat mount is stiff (seat frame 10 kg on \
          1e6 N/m and 2000 N s/m: a mode near 50 Hz, damping ratio about 0.3), so the seat moves \
-         with the sprung mass below about 20 Hz: the set-up of CONTROLLER.md B6 (the body on \
+         with the sprung mass below about 20 Hz: the set-up of docs/controller.md B6 (the body on \
          the sprung mass of the 300 kg / 40 kg quarter car). For a typical passive suspension \
          seat set seat_mass = 15 kg, seat_stiffness = 8000 N/m, seat_damping = 400 N s/m \
          (about 1.5 Hz with a 75 kg occupant, damping ratio about 0.25; assumed order of \

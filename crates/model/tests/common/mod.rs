@@ -19,7 +19,7 @@ pub fn reference() -> Value {
     let text = std::fs::read_to_string(REFERENCE_PATH).unwrap_or_else(|e| {
         panic!(
             "cannot read the model reference file {REFERENCE_PATH}: {e}. It is \
-             tests/data/reference.json of this repository (see tests/data/README.md)"
+             python/src/seatvib/data/reference.json of this repository (see tests/data/README.md)"
         )
     });
     serde_json::from_str(&text)
