@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the FMU crates for the other platforms with Debian's rustc-web and the prebuilt
-# standard libraries of scripts/setup_cross.sh (.toolchains/), and puts each FMU's binary where
+# standard libraries of scripts/setup_cross.sh (~/.cache/seatvib/toolchains), and puts each FMU's binary where
 # scripts/build_fmus.sh --cross picks it up:
 #
 #   build/cross/win64/<ID>.dll          x86_64-pc-windows-gnu (mingw-w64 linker); also the
@@ -24,7 +24,7 @@ set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-tc="${SEATVIB_TOOLCHAINS:-$root/.toolchains}"
+tc="${SEATVIB_TOOLCHAINS:-${XDG_CACHE_HOME:-$HOME/.cache}/seatvib/toolchains}"
 venv="${SEATVIB_VENV:-$root/.venv}"
 target_dir="${CARGO_TARGET_DIR:-$root/target}/cross"
 out="$root/build/cross"

@@ -15,8 +15,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 
 start=$(date +%s)
-echo "[demo.sh] setup (Debian packages, .venv) ..."
-bash scripts/setup.sh
+echo "[demo.sh] setup (Debian packages, .venv; the demo needs no cross toolchain) ..."
+SEATVIB_SETUP_CROSS=0 bash scripts/setup.sh
 echo "[demo.sh] building and packaging the FMUs ..."
 bash scripts/build_fmus.sh
 echo "[demo.sh] ready after $(( $(date +%s) - start )) s; running the demo ..."

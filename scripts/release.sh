@@ -27,7 +27,7 @@ fi
 out="$ROOT/dist/seatvib-$version"
 
 bash scripts/setup.sh
-bash scripts/build_fmus.sh
+bash scripts/build_fmus.sh --cross
 cargo run --quiet -p seatvib-elf-check --bin fmu-elf-check -- build/fmus build/fmus/fmi3
 
 rm -rf "$out"
@@ -49,7 +49,11 @@ if [ "${#wheels[@]}" -ne 1 ] || [ ! -f "${wheels[0]}" ]; then
     echo "release: expected one seatvib-$version-*.whl in $out" >&2
     exit 1
 fi
+# and beside the bundle, where `pip install dist/seatvib-*.whl` finds it
+rm -f "$ROOT"/dist/seatvib-*.whl
+cp "${wheels[0]}" "$ROOT/dist/"
 (cd "$out" && find . -type f ! -name SHA256SUMS -printf '%P\n' | LC_ALL=C sort | xargs sha256sum >SHA256SUMS)
 
 echo "release: $out"
+echo "wheel:   $ROOT/dist/$(basename "${wheels[0]}")"
 (cd "$out" && cat SHA256SUMS)

@@ -4,7 +4,7 @@
 # virtual environment at .venv with the exact pins of scripts/requirements.txt, plus the portable
 # build's toolchain of scripts/requirements-build.txt (zig from the `ziglang` wheel and
 # cargo-zigbuild, both hash-pinned; .venv/bin/cargo-zigbuild, `.venv/bin/python -m ziglang`).
-# Then the cross toolchain (scripts/setup_cross.sh: Debian's rustc-web into .toolchains/).
+# Then the cross toolchain (scripts/setup_cross.sh: Debian's rustc-web into ~/.cache/seatvib/toolchains).
 # Idempotent: apt runs only for missing packages, pip only when a requirements file changed.
 # Environment: PYTHON (default: python3.11, else python3).
 set -euo pipefail
@@ -37,8 +37,9 @@ else
 fi
 
 # --- Cross toolchain (Windows, macOS, aarch64 Linux binaries) ---------------------------------
-# Debian's rustc-web and the prebuilt cross standard libraries in .toolchains/ (see the script):
-# ~3 s when present, ~10 min cold on 2 shared cores. SEATVIB_SETUP_CROSS=0 skips it.
+# Debian's rustc-web and the cross standard libraries, built once into ~/.cache/seatvib/toolchains
+# (see the script): ~3 s when present, ~5-10 min cold on 2 cores. SEATVIB_SETUP_CROSS=0 skips it
+# (scripts/demo.sh does: the demo runs the Linux binaries only).
 if [ "${SEATVIB_SETUP_CROSS:-1}" = 1 ]; then
     bash "$ROOT/scripts/setup_cross.sh"
 fi

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up the cross-compilation toolchain of the Windows, macOS and aarch64-Linux binaries, from
-# Debian's packages and the crate registry only, into .toolchains/ (git-ignored):
+# Debian's packages and the crate registry only, into the toolchain cache TC
+# (~/.cache/seatvib/toolchains; below, .toolchains/ stands for it):
 #
 #   .toolchains/rust-web/          Debian's rustc-web + cargo-web + libstd-rust-web + rust-web-src
 #                                  (apt-get download + dpkg-deb -x: they conflict with rustup's
@@ -24,11 +25,15 @@
 #
 #   bash scripts/setup_cross.sh            (called by scripts/setup.sh; ~8-10 min cold on 2 cores)
 #
-# Environment: SEATVIB_TOOLCHAINS (default <checkout>/.toolchains), SEATVIB_CROSS_TARGETS.
+# Environment: SEATVIB_TOOLCHAINS (default ${XDG_CACHE_HOME:-~/.cache}/seatvib/toolchains),
+# SEATVIB_CROSS_TARGETS.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-TC="${SEATVIB_TOOLCHAINS:-$ROOT/.toolchains}"
+# A per-user cache shared by every checkout of this machine, like pip's and cargo's: nothing in
+# it depends on the checkout (the sysroots remap every path), so a second clone, the
+# reproducibility check's copy and CI reuse it instead of building the standard libraries again.
+TC="${SEATVIB_TOOLCHAINS:-${XDG_CACHE_HOME:-$HOME/.cache}/seatvib/toolchains}"
 # The rustc-web version the README's compiler record names.
 RUST_WEB_EXPECTED="1.96.0+dfsg1-1~deb12u2"
 # Every cross target whose standard library goes into the shared sysroot.
