@@ -259,8 +259,25 @@ pub fn write_fmu_with(
     out_dir: &Path,
     unix_time: i64,
 ) -> Result<PathBuf, String> {
+    let mut entries = common_entries(desc, extra_html, lib, unix_time, crate::render, PLATFORM)?;
+    let id = desc.info.model_identifier;
+    add_binaries(&mut entries, added, OTHER_PLATFORMS, id)?;
+    write_archive(entries, id, out_dir, unix_time)
+}
+
+/// The entries both FMI versions' archives start with: the modelDescription.xml (`render`, with
+/// `generationDateAndTime` from `unix_time`), the checked shared library `lib` as
+/// `binaries/<platform>/<modelIdentifier>.so`, and the documentation.
+fn common_entries(
+    desc: &Description,
+    extra_html: &str,
+    lib: &Path,
+    unix_time: i64,
+    render: fn(&Description, &str) -> Result<String, String>,
+    platform: &str,
+) -> Result<Vec<(String, Vec<u8>, u32)>, String> {
     let date = date_time_from_unix(unix_time);
-    let xml = crate::render(desc, &date).map_err(|e| {
+    let xml = render(desc, &date).map_err(|e| {
         format!(
             "invalid description of {}:\n{e}",
             desc.info.model_identifier
@@ -270,13 +287,11 @@ pub fn write_fmu_with(
     let so = fs::read(lib).map_err(|e| format!("cannot read library {}: {e}", lib.display()))?;
     check_shared_object(lib, &so)?;
     let id = desc.info.model_identifier;
-    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
+    Ok(vec![
         ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
-        (format!("binaries/{PLATFORM}/{id}.so"), so, 0o755),
+        (format!("binaries/{platform}/{id}.so"), so, 0o755),
         ("documentation/index.html".into(), html.into_bytes(), 0o644),
-    ];
-    add_binaries(&mut entries, added, OTHER_PLATFORMS, id)?;
-    write_archive(entries, id, out_dir, unix_time)
+    ])
 }
 
 /// Appends each of `added` as `binaries/<platform>/<id>.<ext>`, refusing a platform folder not in
@@ -348,23 +363,8 @@ pub fn write_fmu3_with(
     out_dir: &Path,
     unix_time: i64,
 ) -> Result<PathBuf, String> {
-    let date = date_time_from_unix(unix_time);
-    let xml = crate::render3(desc, &date).map_err(|e| {
-        format!(
-            "invalid description of {}:\n{e}",
-            desc.info.model_identifier
-        )
-    })?;
-    let html = crate::documentation(desc, extra_html);
-    let so = fs::read(lib).map_err(|e| format!("cannot read library {}: {e}", lib.display()))?;
-    check_shared_object(lib, &so)?;
+    let mut entries = common_entries(desc, extra_html, lib, unix_time, crate::render3, PLATFORM3)?;
     let id = desc.info.model_identifier;
-    let entries: Vec<(String, Vec<u8>, u32)> = vec![
-        ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
-        (format!("binaries/{PLATFORM3}/{id}.so"), so, 0o755),
-        ("documentation/index.html".into(), html.into_bytes(), 0o644),
-    ];
-    let mut entries = entries;
     if let Some(terminals) = crate::render_terminals(desc) {
         entries.push((
             "terminalsAndIcons/terminalsAndIcons.xml".into(),
