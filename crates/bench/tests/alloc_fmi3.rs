@@ -9,7 +9,7 @@ mod common;
 use std::ffi::CString;
 use std::ptr;
 
-use common::{allocations, vrs_with, CountingAllocator};
+use common::{allocations, instantiate3_co_simulation, vrs_with, CountingAllocator};
 use plant_fmu::fmi3_exports as fmu;
 use seatvib_fmi::fmi3::ffi::{fmi3Instance, FMI3_OK};
 use seatvib_fmi::Causality;
@@ -20,11 +20,11 @@ static GLOBAL: CountingAllocator = CountingAllocator;
 /// Instantiates (CS or ME), initialises with the default parameters; ME also leaves event mode.
 fn start(me: bool) -> fmi3Instance {
     let desc = plant_fmu::description();
-    let name = CString::new("alloc3").unwrap();
-    let token = CString::new(desc.guid).unwrap();
-    // SAFETY: valid strings; no logger (NULL is allowed); no intermediate variables.
-    let c = unsafe {
-        if me {
+    let c = if me {
+        let name = CString::new("alloc3").unwrap();
+        let token = CString::new(desc.guid).unwrap();
+        // SAFETY: valid strings; no logger (NULL is allowed).
+        unsafe {
             fmu::fmi3InstantiateModelExchange(
                 name.as_ptr(),
                 token.as_ptr(),
@@ -34,22 +34,9 @@ fn start(me: bool) -> fmi3Instance {
                 ptr::null_mut(),
                 None,
             )
-        } else {
-            fmu::fmi3InstantiateCoSimulation(
-                name.as_ptr(),
-                token.as_ptr(),
-                ptr::null(),
-                0,
-                0,
-                0,
-                0,
-                ptr::null(),
-                0,
-                ptr::null_mut(),
-                None,
-                None,
-            )
         }
+    } else {
+        instantiate3_co_simulation(fmu::fmi3InstantiateCoSimulation, "alloc3", &desc.guid)
     };
     assert!(!c.is_null());
     // SAFETY: a live instance.

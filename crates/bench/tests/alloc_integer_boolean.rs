@@ -7,12 +7,9 @@
 
 mod common;
 
-use std::ffi::CString;
-use std::ptr;
-
-use common::{allocations, CountingAllocator};
+use common::{allocations, instantiate2, instantiate3_co_simulation, CountingAllocator};
 use plant_fmu::{fmi2_exports as fmu2, fmi3_exports as fmu3};
-use seatvib_fmi::ffi::{fmi2CallbackFunctions, FMI2_CO_SIMULATION, FMI2_OK};
+use seatvib_fmi::ffi::{FMI2_CO_SIMULATION, FMI2_OK};
 use seatvib_fmi::fmi3::ffi::FMI3_OK;
 use seatvib_fmi::VarType;
 
@@ -39,27 +36,12 @@ const ROUNDS: i32 = 1000;
 #[test]
 fn fmi2_integer_and_boolean_access_allocates_nothing() {
     let (integer, boolean) = integer_and_boolean();
-    let name = CString::new("alloc_int").unwrap();
-    let guid = CString::new(plant_fmu::description().guid).unwrap();
-    let callbacks = fmi2CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: ptr::null_mut(),
-    };
-    // SAFETY: valid strings and callbacks (no logger).
-    let c = unsafe {
-        fmu2::fmi2Instantiate(
-            name.as_ptr(),
-            FMI2_CO_SIMULATION,
-            guid.as_ptr(),
-            ptr::null(),
-            &callbacks,
-            0,
-            0,
-        )
-    };
+    let c = instantiate2(
+        fmu2::fmi2Instantiate,
+        "alloc_int",
+        &plant_fmu::description().guid,
+        FMI2_CO_SIMULATION,
+    );
     assert!(!c.is_null());
     // SAFETY: a live instance; every array has one element.
     unsafe {
@@ -88,25 +70,11 @@ fn fmi2_integer_and_boolean_access_allocates_nothing() {
 #[test]
 fn fmi3_int32_and_boolean_access_allocates_nothing() {
     let (integer, boolean) = integer_and_boolean();
-    let name = CString::new("alloc_int3").unwrap();
-    let token = CString::new(plant_fmu::description().guid).unwrap();
-    // SAFETY: valid strings; no logger; no intermediate variables.
-    let c = unsafe {
-        fmu3::fmi3InstantiateCoSimulation(
-            name.as_ptr(),
-            token.as_ptr(),
-            ptr::null(),
-            0,
-            0,
-            0,
-            0,
-            ptr::null(),
-            0,
-            ptr::null_mut(),
-            None,
-            None,
-        )
-    };
+    let c = instantiate3_co_simulation(
+        fmu3::fmi3InstantiateCoSimulation,
+        "alloc_int3",
+        &plant_fmu::description().guid,
+    );
     assert!(!c.is_null());
     // SAFETY: a live instance; every array has one element.
     unsafe {

@@ -11,21 +11,107 @@ use seatvib_fmi::ffi::{
     fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2Status, fmi2Type, fmi2ValueReference,
     FMI2_CO_SIMULATION, FMI2_MODEL_EXCHANGE, FMI2_OK,
 };
+use seatvib_fmi::fmi3::ffi::{
+    fmi3Boolean, fmi3Instance, fmi3InstanceEnvironment, fmi3IntermediateUpdateCallback,
+    fmi3LogMessageCallback, fmi3String, fmi3ValueReference,
+};
 
 pub use seatvib_alloc_count::{allocations, CountingAllocator};
+
+/// The signature of `fmi2Instantiate`.
+pub type Fmi2Instantiate = unsafe extern "C" fn(
+    *const std::ffi::c_char,
+    i32,
+    *const std::ffi::c_char,
+    *const std::ffi::c_char,
+    *const fmi2CallbackFunctions,
+    i32,
+    i32,
+) -> fmi2Component;
+
+/// The signature of `fmi3InstantiateCoSimulation`.
+pub type Fmi3InstantiateCoSimulation = unsafe extern "C" fn(
+    fmi3String,
+    fmi3String,
+    fmi3String,
+    fmi3Boolean,
+    fmi3Boolean,
+    fmi3Boolean,
+    fmi3Boolean,
+    *const fmi3ValueReference,
+    usize,
+    fmi3InstanceEnvironment,
+    fmi3LogMessageCallback,
+    fmi3IntermediateUpdateCallback,
+) -> fmi3Instance;
+
+/// Calls `instantiate` (an FMU's `fmi2Instantiate`) for an instance `name` of `kind` with
+/// `guid`, no resource location, no logger and logging off; returns what it returns (NULL
+/// when it refuses: the caller asserts).
+pub fn instantiate2(
+    instantiate: Fmi2Instantiate,
+    name: &str,
+    guid: &str,
+    kind: fmi2Type,
+) -> fmi2Component {
+    let name = CString::new(name).unwrap();
+    let guid = CString::new(guid).unwrap();
+    let callbacks = fmi2CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: ptr::null_mut(),
+    };
+    // SAFETY: valid strings and callbacks for the duration of the call (the layer copies
+    // the name and the callbacks).
+    unsafe {
+        instantiate(
+            name.as_ptr(),
+            kind,
+            guid.as_ptr(),
+            ptr::null(),
+            &callbacks,
+            0,
+            0,
+        )
+    }
+}
+
+/// Calls `instantiate` (an FMU's `fmi3InstantiateCoSimulation`) for an instance `name` with
+/// `token`: no resource location, not visible, logging off, no event mode, no intermediate
+/// variables, no logger; returns what it returns (NULL when it refuses: the caller asserts).
+pub fn instantiate3_co_simulation(
+    instantiate: Fmi3InstantiateCoSimulation,
+    name: &str,
+    token: &str,
+) -> fmi3Instance {
+    let name = CString::new(name).unwrap();
+    let token = CString::new(token).unwrap();
+    // SAFETY: valid strings for the duration of the call (the layer copies the name); no
+    // logger (NULL is allowed); no intermediate variables.
+    unsafe {
+        instantiate(
+            name.as_ptr(),
+            token.as_ptr(),
+            ptr::null(),
+            0,
+            0,
+            0,
+            0,
+            ptr::null(),
+            0,
+            ptr::null_mut(),
+            None,
+            None,
+        )
+    }
+}
 
 /// The exported functions of one FMU crate (linked as an rlib).
 pub struct Exports {
     /// `fmi2Instantiate`.
-    pub instantiate: unsafe extern "C" fn(
-        *const std::ffi::c_char,
-        i32,
-        *const std::ffi::c_char,
-        *const std::ffi::c_char,
-        *const fmi2CallbackFunctions,
-        i32,
-        i32,
-    ) -> fmi2Component,
+    pub instantiate: Fmi2Instantiate,
     /// `fmi2SetupExperiment`.
     pub setup_experiment:
         unsafe extern "C" fn(fmi2Component, i32, f64, f64, i32, f64) -> fmi2Status,
@@ -89,28 +175,7 @@ impl Driver {
     /// As [`Driver::start`], instantiated as `kind` (`FMI2_CO_SIMULATION` or
     /// `FMI2_MODEL_EXCHANGE`); an ME instance is left in event mode after initialization.
     pub fn start_as(api: Exports, guid: &str, kind: fmi2Type) -> Driver {
-        let name = CString::new("alloc-test").unwrap();
-        let guid = CString::new(guid).unwrap();
-        let callbacks = fmi2CallbackFunctions {
-            logger: None,
-            allocate_memory: None,
-            free_memory: None,
-            step_finished: None,
-            component_environment: ptr::null_mut(),
-        };
-        // SAFETY: valid strings and callbacks for the duration of the call (the layer copies
-        // the callbacks).
-        let c = unsafe {
-            (api.instantiate)(
-                name.as_ptr(),
-                kind,
-                guid.as_ptr(),
-                ptr::null(),
-                &callbacks,
-                0,
-                0,
-            )
-        };
+        let c = instantiate2(api.instantiate, "alloc-test", guid, kind);
         assert!(!c.is_null(), "fmi2Instantiate failed");
         // SAFETY: live component.
         unsafe {
