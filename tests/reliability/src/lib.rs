@@ -9,6 +9,8 @@
 //!
 //! - [`fmu`]: loading an archive (unzip, parse, `dlopen`, the 34 symbols) and the FMU list
 //!   from `build/fmus/*.fmu`.
+//! - [`fmu3`]: opening an FMI 3.0 archive (`build/fmus/fmi3`) and instantiating it as
+//!   Co-Simulation, for the FMI 3.0 tests.
 //! - [`md`]: the small part of `modelDescription.xml` the tests need.
 //! - [`logger`]: a capturing `fmi2CallbackLogger`.
 //! - [`oracle`]: which statuses each call may return, and what it changes.
@@ -20,6 +22,7 @@
 
 pub mod ffi;
 pub mod fmu;
+pub mod fmu3;
 pub mod fuzz;
 pub mod logger;
 pub mod md;

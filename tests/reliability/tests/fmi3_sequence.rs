@@ -11,11 +11,11 @@
 //! crash or a fatal status fails the test. Refused calls must change nothing.
 
 use std::ffi::{c_char, c_void, CString};
-use std::io::Read as _;
-use std::path::PathBuf;
 use std::ptr;
 
-use libloading::Library;
+use seatvib_reliability::fmu3::{
+    self, instantiate_co_simulation, Archive, InstantiateCoSimulation,
+};
 use seatvib_reliability::prng::Rng;
 
 const OK: i32 = 0;
@@ -25,20 +25,7 @@ type Inst = *mut c_void;
 
 /// The resolved fmi3 functions (signatures of fmi3FunctionTypes.h; fmi3Boolean as u8).
 struct Api {
-    inst_cs: unsafe extern "C" fn(
-        *const c_char,
-        *const c_char,
-        *const c_char,
-        u8,
-        u8,
-        u8,
-        u8,
-        *const u32,
-        usize,
-        *mut c_void,
-        *mut c_void,
-        *mut c_void,
-    ) -> Inst,
+    inst_cs: InstantiateCoSimulation,
     inst_me: unsafe extern "C" fn(
         *const c_char,
         *const c_char,
@@ -82,26 +69,13 @@ struct Fmu {
     inputs: Vec<(u32, f64, f64)>,
     outputs: Vec<u32>,
     api: Api,
-    _lib: Library,
-    _dir: tempfile::TempDir,
+    /// The library `api` points into.
+    _archive: Archive,
 }
 
 fn load(id: &str) -> Fmu {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let path = root.join("build/fmus/fmi3").join(format!("{id}.fmu"));
-    let file = std::fs::File::open(&path)
-        .unwrap_or_else(|e| panic!("{}: {e} (run scripts/build_fmus.sh)", path.display()));
-    let mut zip = zip::ZipArchive::new(file).unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    zip.extract(dir.path()).unwrap();
-    let mut xml = String::new();
-    std::fs::File::open(dir.path().join("modelDescription.xml"))
-        .unwrap()
-        .read_to_string(&mut xml)
-        .unwrap();
-    let doc = roxmltree::Document::parse(&xml).unwrap();
-    let root_el = doc.root_element();
-    let token = root_el.attribute("instantiationToken").unwrap();
+    let archive = Archive::open(&fmu3::path(id));
+    let doc = roxmltree::Document::parse(&archive.xml).unwrap();
     let nx = doc
         .descendants()
         .filter(|n| n.has_tag_name("ContinuousStateDerivative"))
@@ -128,13 +102,11 @@ fn load(id: &str) -> Fmu {
         .filter(|n| n.attribute("causality") == Some("output"))
         .map(|n| n.attribute("valueReference").unwrap().parse().unwrap())
         .collect();
-    let so = dir.path().join(format!("binaries/x86_64-linux/{id}.so"));
-    // SAFETY: an FMU binary is trusted code; the symbols have the declared signatures.
-    let lib = unsafe { Library::new(&so) }.unwrap();
     macro_rules! sym {
         ($name:literal) => {
-            // SAFETY: as above.
-            unsafe { *lib.get($name).unwrap_or_else(|e| panic!("{id}: {e}")) }
+            // SAFETY: the symbols have the declared signatures; `archive` outlives `api` (both
+            // in the returned `Fmu`).
+            unsafe { archive.symbol($name) }
         };
     }
     let api = Api {
@@ -166,13 +138,12 @@ fn load(id: &str) -> Fmu {
     };
     Fmu {
         id: id.to_string(),
-        token: CString::new(token).unwrap(),
+        token: archive.token.clone(),
         nx,
         inputs,
         outputs,
         api,
-        _lib: lib,
-        _dir: dir,
+        _archive: archive,
     }
 }
 
@@ -228,10 +199,10 @@ impl Model {
 fn run_sequence(fmu: &Fmu, rng: &mut Rng, calls: usize, failures: &mut Vec<String>) -> usize {
     let a = &fmu.api;
     let me = rng.chance(0.5);
-    let name = CString::new("fuzz3").unwrap();
-    // SAFETY: valid strings, no callbacks (NULL logger), no intermediate variables.
-    let c = unsafe {
-        if me {
+    let c = if me {
+        let name = CString::new("fuzz3").unwrap();
+        // SAFETY: valid strings, no callbacks (NULL logger).
+        unsafe {
             (a.inst_me)(
                 name.as_ptr(),
                 fmu.token.as_ptr(),
@@ -241,22 +212,9 @@ fn run_sequence(fmu: &Fmu, rng: &mut Rng, calls: usize, failures: &mut Vec<Strin
                 ptr::null_mut(),
                 ptr::null_mut(),
             )
-        } else {
-            (a.inst_cs)(
-                name.as_ptr(),
-                fmu.token.as_ptr(),
-                ptr::null(),
-                0,
-                0,
-                0,
-                0,
-                ptr::null(),
-                0,
-                ptr::null_mut(),
-                ptr::null_mut(),
-                ptr::null_mut(),
-            )
         }
+    } else {
+        instantiate_co_simulation(a.inst_cs, "fuzz3", &fmu.token)
     };
     assert!(!c.is_null(), "{}: instantiate", fmu.id);
     let mut m = Model {

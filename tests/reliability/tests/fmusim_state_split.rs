@@ -11,14 +11,13 @@
 //! stops with status 3 on an error), and the second part must continue the first bit for bit
 //! (compared with an unsplit run of the same inputs).
 
-use std::ffi::{c_char, c_void, CString};
-use std::io::Read as _;
+use std::ffi::{c_void, CString};
 use std::path::PathBuf;
 use std::ptr;
 
-use libloading::Library;
 use seatvib_reliability::ffi::{FmuState, OK, WARNING};
 use seatvib_reliability::fmu::Fmu;
+use seatvib_reliability::fmu3::{instantiate_co_simulation, Archive, InstantiateCoSimulation};
 use seatvib_reliability::md::{Causality, Ty};
 
 /// Steps before the split and after it.
@@ -108,20 +107,7 @@ fn fmi2_split_run_with_fmusims_free_continues_bit_for_bit() {
 
 /// The FMI 3.0 functions fmusim's CS run calls (fmi3FunctionTypes.h; fmi3Boolean as u8).
 struct Api3 {
-    inst_cs: unsafe extern "C" fn(
-        *const c_char,
-        *const c_char,
-        *const c_char,
-        u8,
-        u8,
-        u8,
-        u8,
-        *const u32,
-        usize,
-        *mut c_void,
-        *mut c_void,
-        *mut c_void,
-    ) -> *mut c_void,
+    inst_cs: InstantiateCoSimulation,
     free: unsafe extern "C" fn(*mut c_void),
     enter_init: unsafe extern "C" fn(*mut c_void, u8, f64, f64, u8, f64) -> i32,
     exit_init: unsafe extern "C" fn(*mut c_void) -> i32,
@@ -144,25 +130,13 @@ struct Fmu3 {
     outputs: Vec<u32>,
     step: f64,
     api: Api3,
-    _lib: Library,
-    _dir: tempfile::TempDir,
+    /// The library `api` points into.
+    _archive: Archive,
 }
 
 fn load3(path: &std::path::Path) -> Fmu3 {
-    let id = path.file_stem().unwrap().to_string_lossy().into_owned();
-    let file = std::fs::File::open(path).unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    zip::ZipArchive::new(file)
-        .unwrap()
-        .extract(dir.path())
-        .unwrap();
-    let mut xml = String::new();
-    std::fs::File::open(dir.path().join("modelDescription.xml"))
-        .unwrap()
-        .read_to_string(&mut xml)
-        .unwrap();
-    let doc = roxmltree::Document::parse(&xml).unwrap();
-    let token = doc.root_element().attribute("instantiationToken").unwrap();
+    let archive = Archive::open(path);
+    let doc = roxmltree::Document::parse(&archive.xml).unwrap();
     let scalars = |causality: &str| -> Vec<u32> {
         doc.descendants()
             .filter(|n| {
@@ -178,13 +152,11 @@ fn load3(path: &std::path::Path) -> Fmu3 {
         .find(|n| n.has_tag_name("DefaultExperiment"))
         .and_then(|n| n.attribute("stepSize"))
         .map_or(1e-3, |s| s.parse().unwrap());
-    let so = dir.path().join(format!("binaries/x86_64-linux/{id}.so"));
-    // SAFETY: an FMU binary is trusted code; the symbols have the declared signatures.
-    let lib = unsafe { Library::new(&so) }.unwrap();
     macro_rules! sym {
         ($name:literal) => {
-            // SAFETY: as above.
-            unsafe { *lib.get($name).unwrap_or_else(|e| panic!("{id}: {e}")) }
+            // SAFETY: the symbols have the declared signatures; `archive` outlives `api` (both
+            // in the returned `Fmu3`).
+            unsafe { archive.symbol($name) }
         };
     }
     let api = Api3 {
@@ -202,38 +174,21 @@ fn load3(path: &std::path::Path) -> Fmu3 {
         serialize: sym!(b"fmi3SerializeFMUState"),
         deserialize: sym!(b"fmi3DeserializeFMUState"),
     };
+    let (inputs, outputs) = (scalars("input"), scalars("output"));
     Fmu3 {
-        id,
-        token: CString::new(token).unwrap(),
-        inputs: scalars("input"),
-        outputs: scalars("output"),
+        id: archive.id.clone(),
+        token: archive.token.clone(),
+        inputs,
+        outputs,
         step,
         api,
-        _lib: lib,
-        _dir: dir,
+        _archive: archive,
     }
 }
 
 impl Fmu3 {
     fn instantiate(&self, name: &str) -> *mut c_void {
-        let name = CString::new(name).unwrap();
-        // SAFETY: valid strings; no logger; no intermediate variables.
-        let c = unsafe {
-            (self.api.inst_cs)(
-                name.as_ptr(),
-                self.token.as_ptr(),
-                ptr::null(),
-                0,
-                0,
-                0,
-                0,
-                ptr::null(),
-                0,
-                ptr::null_mut(),
-                ptr::null_mut(),
-                ptr::null_mut(),
-            )
-        };
+        let c = instantiate_co_simulation(self.api.inst_cs, name, &self.token);
         assert!(!c.is_null(), "{}", self.id);
         c
     }
