@@ -527,6 +527,22 @@ impl fmt::Display for FmuReport {
     }
 }
 
+/// The bytes of the entry `name` of the archive `zip` (the file `fmu`, for the messages).
+fn read_entry(
+    zip: &mut zip::ZipArchive<std::fs::File>,
+    fmu: &str,
+    name: &str,
+) -> Result<Vec<u8>, String> {
+    let mut entry = zip
+        .by_name(name)
+        .map_err(|e| format!("{fmu}: entry {name}: {e}"))?;
+    let mut bytes = Vec::new();
+    entry
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("{fmu}: entry {name}: {e}"))?;
+    Ok(bytes)
+}
+
 /// Reads one `.fmu` and checks every `.so` under `binaries/`.
 pub fn check_fmu(path: &Path) -> Result<FmuReport, String> {
     let fmu = path.file_name().map_or_else(
@@ -535,17 +551,7 @@ pub fn check_fmu(path: &Path) -> Result<FmuReport, String> {
     );
     let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| format!("{fmu}: not a zip: {e}"))?;
-    let mut read = |name: &str| -> Result<Vec<u8>, String> {
-        let mut entry = zip
-            .by_name(name)
-            .map_err(|e| format!("{fmu}: entry {name}: {e}"))?;
-        let mut bytes = Vec::new();
-        entry
-            .read_to_end(&mut bytes)
-            .map_err(|e| format!("{fmu}: entry {name}: {e}"))?;
-        Ok(bytes)
-    };
-    let xml = String::from_utf8(read("modelDescription.xml")?)
+    let xml = String::from_utf8(read_entry(&mut zip, &fmu, "modelDescription.xml")?)
         .map_err(|_| format!("{fmu}: modelDescription.xml is not UTF-8"))?;
     let interfaces = Interfaces::parse(&xml).map_err(|e| format!("{fmu}: {e}"))?;
     let expected = expected_exports(&interfaces).map_err(|e| format!("{fmu}: {e}"))?;
@@ -561,15 +567,7 @@ pub fn check_fmu(path: &Path) -> Result<FmuReport, String> {
     }
     let mut binaries = Vec::new();
     for entry in entries {
-        let bytes = {
-            let mut e = zip
-                .by_name(&entry)
-                .map_err(|e| format!("{fmu}: entry {entry}: {e}"))?;
-            let mut b = Vec::new();
-            e.read_to_end(&mut b)
-                .map_err(|e| format!("{fmu}: entry {entry}: {e}"))?;
-            b
-        };
+        let bytes = read_entry(&mut zip, &fmu, &entry)?;
         let facts = read_elf(&bytes).map_err(|e| format!("{fmu} {entry}: {e}"))?;
         let max_glibc = facts
             .glibc_versions
@@ -593,15 +591,7 @@ pub fn check_fmu(path: &Path) -> Result<FmuReport, String> {
     others.sort();
     let mut foreign = Vec::new();
     for entry in others {
-        let bytes = {
-            let mut e = zip
-                .by_name(&entry)
-                .map_err(|e| format!("{fmu}: entry {entry}: {e}"))?;
-            let mut b = Vec::new();
-            e.read_to_end(&mut b)
-                .map_err(|e| format!("{fmu}: entry {entry}: {e}"))?;
-            b
-        };
+        let bytes = read_entry(&mut zip, &fmu, &entry)?;
         let (facts, violations) = if entry.ends_with(".dll") {
             foreign::check_pe(&bytes, &expected)
         } else {
