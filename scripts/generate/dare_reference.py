@@ -24,6 +24,9 @@ import numpy as np
 import scipy
 import scipy.linalg as sl
 
+# the exact discretisation with the inputs held (scipy's expm of the augmented matrix)
+from seatvib.observer import expm_hold
+
 ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "tests" / "data" / "dare_reference.json"
 H_REF = 1e-3
@@ -47,15 +50,6 @@ def random_case(seed: int, n: int, m: int) -> dict:
     return {"a": a.tolist(), "b": b.tolist(), "q": q.tolist(), "r": r.tolist(), "x": x.tolist()}
 
 
-def zoh(a: np.ndarray, b: np.ndarray, h: float):
-    n, m = b.shape
-    big = np.zeros((n + m, n + m))
-    big[:n, :n] = a * h
-    big[:n, n:] = b * h
-    e = sl.expm(big)
-    return e[:n, :n], e[:n, n:]
-
-
 def observer_problem(ref: dict, h: float, noise: dict = NOISE, sensors=SENSORS) -> dict:
     """F, Ga, Gu, H, Q, R of the observer (crates/control/src/observer.rs module doc)."""
     A, Bw, Bu = (np.array(ref[k], dtype=float) for k in ("A", "Bw", "Bu"))
@@ -72,7 +66,7 @@ def observer_problem(ref: dict, h: float, noise: dict = NOISE, sensors=SENSORS) 
     Bc = np.zeros((n, 6))  # inputs [a; u]
     Bc[13:16, :3] = i3
     Bc[:10, 3:] = Bu
-    F, G = zoh(Ac, Bc, h)
+    F, G = expm_hold(Ac, Bc, h)
     Ga, Gu = G[:, :3], G[:, 3:]
     H = np.zeros((7, n))
     for i, (k, c) in enumerate([(p["kx"], p["cx"]), (p["kz"], p["cz"]), (p["ktheta"], p["ctheta"])]):

@@ -41,7 +41,8 @@ def rule_poles(model: LinearModel, scale: float = 1.2, zeta: float = 0.75) -> np
 
 def modal_gain(model: LinearModel, poles_upper) -> np.ndarray:
     """K (3 x 10) of the modal placement of docs/controller.md section 4 for the upper-half-plane
-    target poles `poles_upper` (one per open-loop mode, in the order of `rule_poles`)."""
+    target poles `poles_upper` (one per open-loop mode, in the order of `rule_poles`). `model`
+    needs only A, M, C and K: `seatvib.lti.Lti.modal_gain` places through this too."""
     lam, vec = _upper_modes(model.A)
     S = np.zeros((5, 3))
     S[0, 0] = S[1, 1] = S[2, 2] = 1.0

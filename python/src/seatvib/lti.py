@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from . import design
 from .resources import REFERENCE_JSON
 
 SEAT = ["xs", "zs", "thetas"]
@@ -174,21 +175,8 @@ class Lti:
         """Modal placement (section 4): each target pole p_i (upper half plane, ordered like the
         open-loop modes by |lambda|) keeps the mass-weighted closest achievable shape to the
         damped open-loop eigenvector of mode i. Returns K (3 x 10)."""
-        lam, vec = np.linalg.eig(self.A)
-        idx = [i for i in range(10) if lam[i].imag > 0]
-        idx.sort(key=lambda i: abs(lam[i]))
-        L = np.linalg.cholesky(self.M)
-        cols_v, cols_w = [], []
-        for i, p in zip(idx, poles_upper):
-            G = np.linalg.solve(p**2 * self.M + p * self.C + self.K, self.S)
-            z, *_ = np.linalg.lstsq(L.T @ G, L.T @ vec[:5, i], rcond=None)
-            phi = G @ z
-            for pp, ph, zz in ((p, phi, z), (np.conj(p), np.conj(phi), np.conj(z))):
-                cols_v.append(np.concatenate([ph, pp * ph]))
-                cols_w.append(zz)
-        V = np.array(cols_v).T
-        W = np.array(cols_w).T
-        return -np.real(W @ np.linalg.inv(V))
+        # the same placement as the `seatvib fit` design rule: one implementation of it
+        return design.modal_gain(self, poles_upper)
 
 
 def load() -> Lti:

@@ -43,6 +43,8 @@ POLE_IM = [f"obs_pole_im[{i + 1}]" for i in range(19)]
 
 
 def expm_hold(a: np.ndarray, b: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
+    """(F, G) of x' = a x + b v exactly discretised at step h with v held over the step:
+    the blocks of expm([[a h, b h], [0, 0]])."""
     n, m = b.shape
     big = np.zeros((n + m, n + m))
     big[:n, :n] = a * h
