@@ -111,6 +111,75 @@ def cmd_comfort(args) -> int:
     return 0
 
 
+def cmd_exposure(args) -> int:
+    import json
+
+    from . import exposure as ex
+
+    durations = [ex.parse_duration(d) for d in args.duration or []]
+    records = [ex.read_csv(f) for f in args.input or []]
+    if args.simulate:
+        from . import cosim
+
+        _longer_than(args.seconds, args.skip)
+        _, _, seat_az = cosim.road_seat_motion(args.seconds, args.h, args.speed, args.road_class, args.seed,
+                                               fmus=args.fmu_dir)
+        records.append(ex.Record(f"simulated: ISO 8608 class {args.road_class} at {args.speed:g} m/s, seed "
+                                 f"{args.seed}, quarter-car seat z", 1.0 / args.h, {"z": seat_az}))
+    given = [ex.parse_exposure(e) for e in args.exposure or []]
+    if not records and not given:
+        raise ValueError("nothing to evaluate: give --input FILE.csv, --simulate or --exposure A_W:DURATION")
+    if records and len(durations) != len(records):
+        raise ValueError(f"{len(records)} record(s) (--input, --simulate) but {len(durations)} --duration: "
+                         "give one daily duration per record, in the same order")
+    if not records and durations:
+        raise ValueError("--duration belongs to a record (--input, --simulate); --exposure carries its own")
+    kw = {"start_age": args.start_age, "years": args.years, "days_per_year": args.days_per_year, "sex": args.sex}
+    items = [ex.evaluate_record(r, d, args.skip if args.simulate and r is records[-1] else 0.0, **kw)
+             for r, d in zip(records, durations)]
+    items += [{"source": f"--exposure {a:g} m/s2", "a_w_dominant": a, "duration_s": t, "a8": ex.a8(a, t)}
+              for a, t in given]
+    total = ex.summary(items)
+    rows = []
+    for it in items:
+        row = {"source": it["source"], "duration_h": it["duration_s"] / 3600.0}
+        for axis in ("x", "y", "z"):
+            row[f"aw_{axis}"] = it.get("axes", {}).get(axis, {}).get("a_w", float("nan"))
+        row.update({"axis": it.get("dominant_axis", "-"), "a_w": it["a_w_dominant"], "A8_part": it["a8"],
+                    "VDV_meas": it.get("vdv_measured", float("nan")), "VDV_part": it.get("vdv_exposure", float("nan"))})
+        rows.append(row)
+    from .report import text_table
+
+    print("Daily exposure, Directive 2002/44/EC (dominant axis max(1.4 a_wx, 1.4 a_wy, a_wz); ISO 2631-1 Wd x/y, Wk z)")
+    print(text_table(rows, list(rows[0])))
+    h = 3600.0
+    print(f"A(8) = {total['a8']:.4f} m/s2 ({total['a8_zone']}; action {ex.A8_ACTION}, limit {ex.A8_LIMIT}); "
+          f"time to action {total['time_to_a8_action_s'] / h:.3g} h, to limit {total['time_to_a8_limit_s'] / h:.3g} h")
+    if "vdv" in total:
+        print(f"VDV = {total['vdv']:.4f} m/s1.75 over the day, VDV(8) {total['vdv8']:.4f} ({total['vdv_zone']}; action "
+              f"{ex.VDV_ACTION}, limit {ex.VDV_LIMIT}); time to action {total['time_to_vdv_action_s'] / h:.3g} h, "
+              f"to limit {total['time_to_vdv_limit_s'] / h:.3g} h")
+    else:
+        print("VDV: not combined over the day (an --exposure a_w value carries no VDV)")
+    print(f"health guidance caution zone: A(8) {total['hgcz_a8']}"
+          + (f", VDV {total['hgcz_vdv']}" if "hgcz_vdv" in total else "")
+          + f" [{total['hgcz_set']}; other: {total['hgcz_other_set']}]")
+    for it in items:
+        sh = it.get("shocks")
+        if sh is None:
+            continue
+        if not sh["applies"]:
+            print(f"ISO 2631-5:2018, {it['source']}: {sh['note']}")
+        else:
+            print(f"ISO 2631-5:2018, {it['source']}: {sh['peaks']} peaks, D_z {sh['dz']:.3f} m/s2, D_zd "
+                  f"{sh['dzd']:.3f} m/s2, S_d {sh['sd']:.4f} MPa, R {sh['r']:.3f}, injury probability "
+                  f"{100 * sh['probability']:.1f} % ({args.sex}, from age {args.start_age:g}, {args.years} years of "
+                  f"{args.days_per_year:g} days)" + (f"; {sh['note']}" if sh["note"] else ""))
+    if args.json:
+        Path(args.json).write_text(json.dumps({"exposures": items, "total": total}, indent=1, default=float) + "\n")
+    return 0
+
+
 def cmd_transmissibility(args) -> int:
     from . import plots, report
     from .frequency import OUTPUT_CHANNELS
@@ -373,6 +442,32 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--pole-damping", type=float)
     p.add_argument("--csv", help="also write the table as CSV")
     p.set_defaults(fn=cmd_comfort)
+
+    p = sub.add_parser("exposure", help="daily exposure A(8), VDV (Directive 2002/44/EC) and ISO 2631-5 shocks",
+                       description="Daily whole-body exposure from measured CSVs (header, then time [s] and z or x,y,z "
+                                   "[m/s2]), a simulated road run or given a_w values: a_w per axis (ISO 2631-1), "
+                                   "A(8), VDV, action/limit values and the times to reach them, the ISO 2631-1 "
+                                   "health guidance caution zone, and ISO 2631-5:2018 (D_z, S_d, R, injury probability).")
+    p.add_argument("--input", action="append", type=Path, metavar="FILE.csv", help="a measured record (repeatable)")
+    p.add_argument("--duration", action="append", metavar="T",
+                   help="daily duration of each record, in order (4h, 30min, 900s; repeatable)")
+    p.add_argument("--exposure", action="append", metavar="A_W:T",
+                   help="a further exposure of dominant-axis a_w [m/s2] for T (e.g. 0.6:2h; repeatable)")
+    p.add_argument("--simulate", action="store_true",
+                   help="add a simulated record: the quarter car's seat z on an ISO 8608 road (its --duration last)")
+    p.add_argument("--fmu-dir", type=Path, default=None, help="folder with QuarterCarSeat.fmu (for --simulate)")
+    p.add_argument("--seconds", type=float, default=60.0, help="simulated run length [s] (default 60)")
+    p.add_argument("--skip", type=float, default=2.0, help="simulated start transient to discard [s] (default 2)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--road-class", default="C")
+    p.add_argument("--speed", type=float, default=20.0)
+    p.add_argument("--h", type=float, default=1e-3, help="simulation step [s]")
+    p.add_argument("--sex", choices=["male", "female"], default="male", help="ISO 2631-5 Annex C model (default male)")
+    p.add_argument("--start-age", type=float, default=20.0, help="ISO 2631-5: age at the start of exposure (default 20)")
+    p.add_argument("--years", type=int, default=40, help="ISO 2631-5: years of exposure (default 40)")
+    p.add_argument("--days-per-year", type=float, default=240.0, help="ISO 2631-5: exposure days a year (default 240)")
+    p.add_argument("--json", type=Path, metavar="PATH", help="also write every number as JSON")
+    p.set_defaults(fn=cmd_exposure)
 
     p = sub.add_parser("transmissibility", help="transmissibility peaks open vs closed loop (and plots)")
     _common(p)
