@@ -4,7 +4,8 @@
 # virtual environment at .venv with the exact pins of scripts/requirements.txt, plus the portable
 # build's toolchain of scripts/requirements-build.txt (zig from the `ziglang` wheel and
 # cargo-zigbuild, both hash-pinned; .venv/bin/cargo-zigbuild, `.venv/bin/python -m ziglang`).
-# Then the cross toolchain (scripts/setup_cross.sh: Debian's rustc-web into ~/.cache/seatvib/toolchains).
+# Then the cross toolchain (scripts/setup_cross.sh: Debian's rustc-web into ~/.cache/seatvib/toolchains)
+# and the peer venv .venv-peer (scripts/setup_peer.sh: Python 3.13 with phonometry, for the exposure tests).
 # Idempotent: apt runs only for missing packages, pip only when a requirements file changed.
 # Environment: PYTHON (default: python3.11, else python3).
 set -euo pipefail
@@ -42,6 +43,13 @@ fi
 # (scripts/demo.sh does: the demo runs the Linux binaries only).
 if [ "${SEATVIB_SETUP_CROSS:-1}" = 1 ]; then
     bash "$ROOT/scripts/setup_cross.sh"
+fi
+
+# --- Peer venv (.venv-peer: Python 3.13 + phonometry, the exposure tests' reference) -----------
+# scripts/setup_peer.sh; without a Python 3.13 it says so and setup goes on: the exposure peer
+# tests (tests/python/test_exposure_peer.py) then fail with the same message.
+if ! bash "$ROOT/scripts/setup_peer.sh"; then
+    log "WARNING: the peer venv .venv-peer is missing (see above); the exposure peer tests will fail"
 fi
 
 # --- Python virtual environment --------------------------------------------------------------

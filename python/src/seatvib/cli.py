@@ -134,7 +134,8 @@ def cmd_exposure(args) -> int:
                          "give one daily duration per record, in the same order")
     if not records and durations:
         raise ValueError("--duration belongs to a record (--input, --simulate); --exposure carries its own")
-    kw = {"start_age": args.start_age, "years": args.years, "days_per_year": args.days_per_year, "sex": args.sex}
+    kw = {"start_age": args.start_age, "years": args.years, "days_per_year": args.days_per_year, "sex": args.sex,
+          "conditioning": not args.no_conditioning}
     items = [ex.evaluate_record(r, d, args.skip if args.simulate and r is records[-1] else 0.0, **kw)
              for r, d in zip(records, durations)]
     items += [{"source": f"--exposure {a:g} m/s2", "a_w_dominant": a, "duration_s": t, "a8": ex.a8(a, t)}
@@ -466,6 +467,9 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--start-age", type=float, default=20.0, help="ISO 2631-5: age at the start of exposure (default 20)")
     p.add_argument("--years", type=int, default=40, help="ISO 2631-5: years of exposure (default 40)")
     p.add_argument("--days-per-year", type=float, default=240.0, help="ISO 2631-5: exposure days a year (default 240)")
+    p.add_argument("--no-conditioning", action="store_true",
+                   help="ISO 2631-5: take the z record as already conditioned (no mean removal, no clause 5.1 "
+                        "0.01 Hz high pass / 80 Hz low pass)")
     p.add_argument("--json", type=Path, metavar="PATH", help="also write every number as JSON")
     p.set_defaults(fn=cmd_exposure)
 

@@ -21,9 +21,13 @@ Daily exposure (Directive 2002/44/EC, Art. 3 and Annex B; ISO 2631-1:1997 clause
 
 Repeated shocks (ISO 2631-5:2018, clause 5 and Annex C)
 --------------------------------------------------------
-* Conditioning (clause 5.1): 2nd-order Butterworth high pass at 0.01 Hz, 4th-order Butterworth
+* Conditioning (clause 5.1): the record's mean removed (the gravity of a DC-coupled
+  accelerometer), then a 2nd-order Butterworth high pass at 0.01 Hz and a 4th-order Butterworth
   low pass at 80 Hz, applied as their exact analogue responses on a zero-padded FFT (linear,
-  not circular, filtering).
+  not circular, filtering). phonometry leaves the conditioning to its caller; on the same
+  conditioned input the two agree (tests/python/test_exposure_peer.py). The high pass matters:
+  after each shock it leaves a slow tail (time constant ~16 s) that lowers the following peaks,
+  0.5 % of D_z for five 40 m/s^2 shocks 4 s apart.
 * Applicability: the method is for shocks whose band-limited peaks exceed 9.81 m/s^2 (taken
   here on |a|, either sign); below that the result says "ISO 2631-5 does not apply".
 * Seat-to-spine transfer function (clause 5.2, Formula 1): one complex zero pair and six
@@ -233,11 +237,12 @@ class ShockResult:
 
 
 def shocks(az, fs: float, daily_s: float, start_age: float = 20.0, years: int = 40,
-           days_per_year: float = 240.0, sex: str = "male") -> ShockResult:
-    """The ISO 2631-5:2018 chain on a vertical seat acceleration record (m/s^2, mean removed by
-    the conditioning's high pass)."""
+           days_per_year: float = 240.0, sex: str = "male", conditioning: bool = True) -> ShockResult:
+    """The ISO 2631-5:2018 chain on a vertical seat acceleration record (m/s^2). `conditioning`:
+    remove the record's mean (a DC-coupled accelerometer's gravity) and apply the clause 5.1
+    filters; False takes the record as already conditioned (phonometry's convention)."""
     az = np.asarray(az, dtype=float)
-    cond = condition(az - az.mean(), fs)
+    cond = condition(az - az.mean(), fs) if conditioning else az
     top = float(np.max(np.abs(cond)))
     if top <= SHOCK_THRESHOLD:
         return ShockResult(False, top, note=f"ISO 2631-5 does not apply: no band-limited peak exceeds "
