@@ -154,3 +154,21 @@ def test_durations_must_match_records(tmp_path, capsys):
 def test_stress_model_exhausted_is_refused():
     with pytest.raises(ex.ExposureError, match="strength model"):
         ex.stress_ratio(1.0, start_age=60, years=70, days_per_year=200)
+
+
+def test_simulated_run_uses_the_comfort_seat_signal(tmp_path):
+    """--simulate evaluates the quarter car's seat z, the signal `seatvib comfort` rates as seat_az."""
+    from support import require_fmu
+
+    from seatvib import cosim
+
+    fmu = require_fmu("QuarterCarSeat")
+    out = tmp_path / "sim.json"
+    assert cli.main(["exposure", "--simulate", "--fmu-dir", str(fmu.parent), "--seconds", "6", "--skip", "2",
+                     "--road-class", "D", "--duration", "2h", "--json", str(out)]) == 0
+    rec = json.loads(out.read_text())["exposures"][0]
+    _, _, seat_az = cosim.road_seat_motion(6.0, 1e-3, 20.0, "D", 0, fmus=fmu.parent)
+    want = iso2631.evaluate(seat_az - seat_az.mean(), 1000.0, "Wk", skip_s=2.0)
+    assert rec["axes"]["z"]["a_w"] == pytest.approx(want.rms, rel=1e-12)
+    assert rec["measured_s"] == pytest.approx(4.0)
+    assert rec["a8"] == pytest.approx(ex.a8(want.rms, 7200), rel=1e-12)
