@@ -148,7 +148,8 @@ def test_weighted_rms_and_vdv_chain_within_0_1_percent():
     res = peer(tasks)
     for name in tasks:
         for k in ("rms", "vdv"):
-            assert rel(mine[name][k], res[name][k]) < 1e-3, (name, k, mine[name][k], res[name][k])
+            # the brief's bar is 0.1 %; on a record at rest the two agree to ~1e-10 (the FFT length)
+            assert rel(mine[name][k], res[name][k]) < 1e-7, (name, k, mine[name][k], res[name][k])
 
 
 def _shock_record(fs: float) -> np.ndarray:
