@@ -74,8 +74,10 @@ json.dump(out, sys.stdout)
 
 def peer(tasks: dict) -> dict:
     if not PEER_PY.exists():
-        pytest.fail(f"{PEER_PY} is missing: run `bash scripts/setup_peer.sh` (needs CPython >= 3.13, "
-                    "e.g. from pyenv; it installs phonometry==4.0.0rc1 and numpy)", pytrace=False)
+        check = subprocess.run(["bash", str(ROOT / "scripts" / "setup_peer.sh"), "--check"], capture_output=True,
+                               text=True)
+        pytest.fail(f"{PEER_PY} is missing: run `bash scripts/setup_peer.sh` (CPython >= 3.13, phonometry==4.0.0rc1, "
+                    f"numpy). It says:\n{check.stdout.strip()}", pytrace=False)
     proc = subprocess.run([str(PEER_PY), "-c", PEER_SCRIPT], input=json.dumps(tasks), capture_output=True,
                           text=True, timeout=300)
     if proc.returncode:
