@@ -172,3 +172,24 @@ def test_simulated_run_uses_the_comfort_seat_signal(tmp_path):
     assert rec["axes"]["z"]["a_w"] == pytest.approx(want.rms, rel=1e-12)
     assert rec["measured_s"] == pytest.approx(4.0)
     assert rec["a8"] == pytest.approx(ex.a8(want.rms, 7200), rel=1e-12)
+
+
+def test_the_days_shock_dose_over_two_records(tmp_path, capsys):
+    """Two shock records: the day's D_zd is Formula 5 over both, and S_d, R, P follow from it."""
+    fs = 1000.0
+    t = np.arange(int(20 * fs)) / fs
+    files, want = [], []
+    for amp, hours in ((30.0, 2.0), (45.0, 1.0)):
+        z = np.zeros_like(t)
+        m = (t >= 5.0) & (t < 5.05)
+        z[m] = amp * np.sin(np.pi * (t[m] - 5.0) / 0.05)
+        files += ["--input", str(_write(tmp_path / f"s{amp:g}.csv", "t,z", zip(t, z))), "--duration", f"{hours:g}h"]
+        want.append((ex.shocks(z, fs, hours * 3600).dz, hours * 3600, t.size / fs))
+    out = tmp_path / "day.json"
+    assert cli.main(["exposure", *files, "--json", str(out)]) == 0
+    assert "the day over 2 record(s)" in capsys.readouterr().out
+    day = json.loads(out.read_text())["total"]["shocks"]
+    dzd = ex.daily_dose_combined(*zip(*want))
+    assert day["dzd"] == pytest.approx(dzd, rel=1e-12)
+    assert dzd == pytest.approx(sum(d**6 * td / tm for d, td, tm in want) ** (1 / 6), rel=1e-14)
+    assert day["r"] == pytest.approx(ex.stress_ratio(0.029 * dzd, 20, 40, 240), rel=1e-12)

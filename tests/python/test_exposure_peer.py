@@ -56,7 +56,9 @@ for name, task in json.load(sys.stdin).items():
         sd = m.compression_dose(dzd, mz=m.MZ_MALE if task["sex"] == "male" else m.MZ_FEMALE)
         r = m.injury_risk(sd, start_age=task["start_age"], years=task["years"],
                           days_per_year=task["days_per_year"], sex=task["sex"])
-        out[name] = {"dz": dz, "dzd": dzd, "sd": sd, "r": r, "p": float(m.injury_probability(r, sex=task["sex"]))}
+        multi = m.daily_dose_multi(task["multi_dz"], task["multi_td"], task["multi_tm"])
+        out[name] = {"dz": dz, "dzd": dzd, "sd": sd, "r": r, "p": float(m.injury_probability(r, sex=task["sex"])),
+                     "multi": multi}
     elif kind == "weighted":
         a = np.asarray(task["a"])
         aw = e.apply_weighting(a, task["fs"], name=task["weighting"])
@@ -102,7 +104,8 @@ def test_arithmetic_equals_peer():
     durs = [3.5 * 3600, 2.25 * 3600, 1800.0]
     peaks = [12.0, 40.0, 40.0, 25.5, 61.3, 40.0, 9.9]
     shock = {"peaks": peaks, "daily_s": 6 * 3600, "measured_s": 600.0, "start_age": 22.0, "years": 30,
-             "days_per_year": 220.0}
+             "days_per_year": 220.0, "multi_dz": [30.0, 55.5, 12.25], "multi_td": [7200.0, 3600.0, 900.0],
+             "multi_tm": [300.0, 600.0, 120.0]}
     rng = np.random.default_rng(7)
     parts = [rng.normal(0, s, n).tolist() for s, n in ((0.5, 3000), (1.2, 1500), (0.2, 5000))]
     res = peer({"a8": {"kind": "a8", "axes": axes, "durations_s": durs},
@@ -126,6 +129,7 @@ def test_arithmetic_equals_peer():
         sd = ex.MZ[sex] * dzd
         r = ex.stress_ratio(sd, shock["start_age"], shock["years"], shock["days_per_year"], sex)
         mine = {"dz": dz, "dzd": dzd, "sd": sd, "r": r, "p": ex.injury_probability(r, sex)}
+        mine["multi"] = ex.daily_dose_combined(shock["multi_dz"], shock["multi_td"], shock["multi_tm"])
         for k, v in mine.items():
             assert rel(v, t[k]) < 1e-9, (sex, k, v, t[k])
 

@@ -140,7 +140,7 @@ def cmd_exposure(args) -> int:
              for r, d in zip(records, durations)]
     items += [{"source": f"--exposure {a:g} m/s2", "a_w_dominant": a, "duration_s": t, "a8": ex.a8(a, t)}
               for a, t in given]
-    total = ex.summary(items)
+    total = ex.summary(items, args.start_age, args.years, args.days_per_year, args.sex)
     rows = []
     for it in items:
         row = {"source": it["source"], "duration_h": it["duration_s"] / 3600.0}
@@ -176,6 +176,10 @@ def cmd_exposure(args) -> int:
                   f"{sh['dzd']:.3f} m/s2, S_d {sh['sd']:.4f} MPa, R {sh['r']:.3f}, injury probability "
                   f"{100 * sh['probability']:.1f} % ({args.sex}, from age {args.start_age:g}, {args.years} years of "
                   f"{args.days_per_year:g} days)" + (f"; {sh['note']}" if sh["note"] else ""))
+    if "shocks" in total and len(records) > 1:
+        d = total["shocks"]
+        print(f"ISO 2631-5:2018, the day over {d['records']} record(s) (Formula 5): D_zd {d['dzd']:.3f} m/s2, "
+              f"S_d {d['sd']:.4f} MPa, R {d['r']:.3f}, injury probability {100 * d['probability']:.1f} %")
     if args.json:
         Path(args.json).write_text(json.dumps({"exposures": items, "total": total}, indent=1, default=float) + "\n")
     return 0

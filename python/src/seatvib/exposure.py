@@ -203,6 +203,11 @@ def daily_dose(dz: float, daily_s: float, measured_s: float) -> float:
     return dz * (daily_s / measured_s) ** (1.0 / 6.0)
 
 
+def daily_dose_combined(doses, daily_s, measured_s) -> float:
+    """D_zd of several conditions: [sum_j D_zj^6 t_dj / t_mj]^(1/6) (Formula 5)."""
+    return math.fsum(d**6 * td / tm for d, td, tm in zip(doses, daily_s, measured_s, strict=True)) ** (1.0 / 6.0)
+
+
 def stress_ratio(sd: float, start_age: float, years: int, days_per_year: float, sex: str = "male") -> float:
     """R of Annex C Formula C.3/C.4 (see the module docstring)."""
     mz = MZ[sex]
@@ -366,9 +371,11 @@ def evaluate_record(rec: Record, duration_s: float, skip_s: float = 0.0, **shock
             "vdv_exposure": vdv_for_duration(vdv_dom, t_meas, duration_s), "shocks": sh.as_dict()}
 
 
-def summary(exposures: list[dict]) -> dict:
-    """Combined A(8), daily VDV, action/limit values, times to reach them and the caution zone.
-    Each exposure has a_w_dominant and duration_s, and (from a record) vdv_measured, measured_s."""
+def summary(exposures: list[dict], start_age: float = 20.0, years: int = 40, days_per_year: float = 240.0,
+            sex: str = "male") -> dict:
+    """Combined A(8), daily VDV, action/limit values, times to reach them and the caution zone,
+    and the day's ISO 2631-5 dose over the records where it applies (Formula 5). Each exposure has
+    a_w_dominant and duration_s, and (from a record) vdv_measured, measured_s and shocks."""
     a8_total = math.sqrt(math.fsum(e["a8"] ** 2 for e in exposures))
     total_s = math.fsum(e["duration_s"] for e in exposures)
     # the equivalent constant magnitude over the day's exposure time, for the times to reach
@@ -393,4 +400,12 @@ def summary(exposures: list[dict]) -> dict:
                     "vdv8": vdv_for_duration(vdv_day, total_s, T0_S),
                     "hgcz_vdv": zone(vdv_day, *HGCZ_VDV, "below the caution zone", "in the caution zone",
                                      "above the caution zone (health risks likely)")})
+    shocked = [e for e in exposures if e.get("shocks", {}).get("applies")]
+    if shocked:
+        dzd = daily_dose_combined([e["shocks"]["dz"] for e in shocked], [e["duration_s"] for e in shocked],
+                                  [e["measured_s"] for e in shocked])
+        sd = MZ[sex] * dzd
+        r = stress_ratio(sd, start_age, years, days_per_year, sex)
+        out["shocks"] = {"records": len(shocked), "dzd": dzd, "sd": sd, "r": r,
+                         "probability": injury_probability(r, sex), "r_10_50_90_percent": RISK_R[sex]}
     return out
