@@ -154,6 +154,10 @@ def test_durations_must_match_records(tmp_path, capsys):
 def test_stress_model_exhausted_is_refused():
     with pytest.raises(ex.ExposureError, match="strength model"):
         ex.stress_ratio(1.0, start_age=60, years=70, days_per_year=200)
+    for bad in ({"years": 0}, {"days_per_year": 0.0}, {"start_age": -1.0}):
+        kw = dict({"start_age": 20.0, "years": 10, "days_per_year": 200.0}, **bad)
+        with pytest.raises(ex.ExposureError, match="Annex C needs"):
+            ex.stress_ratio(1.0, **kw)
 
 
 def test_simulated_run_uses_the_comfort_seat_signal(tmp_path):

@@ -210,6 +210,9 @@ def daily_dose_combined(doses, daily_s, measured_s) -> float:
 
 def stress_ratio(sd: float, start_age: float, years: int, days_per_year: float, sex: str = "male") -> float:
     """R of Annex C Formula C.3/C.4 (see the module docstring)."""
+    if not (years >= 1 and days_per_year > 0 and math.isfinite(days_per_year) and start_age >= 0):
+        raise ExposureError(f"ISO 2631-5 Annex C needs --years >= 1, --days-per-year > 0 and --start-age >= 0 "
+                            f"(got {years}, {days_per_year:g}, {start_age:g})")
     mz = MZ[sex]
     strength = [STRENGTH_INTERCEPT - STRENGTH_AGE_SLOPE[sex] * (start_age + i) - GRAVITY * mz for i in range(years)]
     if min(strength) <= 0.0:
