@@ -1,6 +1,7 @@
 """The `seatvib` command: the demo, ISO 2631-1 comfort, daily exposure and shocks (`exposure`),
-transmissibility and apparent mass through the FMUs, reports, parameter sweeps, the calibration of the occupant (`fit`), the SSP
-and OSP system files (`ssp`, `osp`) and the installed FMU archives (`fmu-path`).
+transmissibility and apparent mass through the FMUs, reports, parameter sweeps, the calibration
+of the occupant (`fit`), the SSP and OSP system files (`ssp`, `osp`) and the installed FMU
+archives (`fmu-path`).
 
 Every command that runs the occupant takes `--params FILE.ssv` (an SSP 1.0 parameter set, or the
 name of a packaged preset: iso5982-mean, spec-default): the plant gets its values as start
