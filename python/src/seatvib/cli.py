@@ -156,11 +156,11 @@ def cmd_exposure(args) -> int:
     print(text_table(rows, list(rows[0])))
     h = 3600.0
     print(f"A(8) = {total['a8']:.4f} m/s2 ({total['a8_zone']}; action {ex.A8_ACTION}, limit {ex.A8_LIMIT}); "
-          f"time to action {total['time_to_a8_action_s'] / h:.3g} h, to limit {total['time_to_a8_limit_s'] / h:.3g} h")
+          f"exposure time (same mix) to the action value {total['time_to_a8_action_s'] / h:.3g} h, to the limit {total['time_to_a8_limit_s'] / h:.3g} h")
     if "vdv" in total:
         print(f"VDV = {total['vdv']:.4f} m/s1.75 over the day, VDV(8) {total['vdv8']:.4f} ({total['vdv_zone']}; action "
               f"{ex.VDV_ACTION}, limit {ex.VDV_LIMIT}); time to action {total['time_to_vdv_action_s'] / h:.3g} h, "
-              f"to limit {total['time_to_vdv_limit_s'] / h:.3g} h")
+              f"to the limit {total['time_to_vdv_limit_s'] / h:.3g} h")
     else:
         print("VDV: not combined over the day (an --exposure a_w value carries no VDV)")
     print(f"health guidance caution zone: A(8) {total['hgcz_a8']}"
