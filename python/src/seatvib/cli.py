@@ -159,7 +159,7 @@ def cmd_exposure(args) -> int:
           f"exposure time (same mix) to the action value {total['time_to_a8_action_s'] / h:.3g} h, to the limit {total['time_to_a8_limit_s'] / h:.3g} h")
     if "vdv" in total:
         print(f"VDV = {total['vdv']:.4f} m/s1.75 over the day, VDV(8) {total['vdv8']:.4f} ({total['vdv_zone']}; action "
-              f"{ex.VDV_ACTION}, limit {ex.VDV_LIMIT}); time to action {total['time_to_vdv_action_s'] / h:.3g} h, "
+              f"{ex.VDV_ACTION}, limit {ex.VDV_LIMIT}); exposure time to the action value {total['time_to_vdv_action_s'] / h:.3g} h, "
               f"to the limit {total['time_to_vdv_limit_s'] / h:.3g} h")
     else:
         print("VDV: not combined over the day (an --exposure a_w value carries no VDV)")
