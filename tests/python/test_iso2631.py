@@ -187,3 +187,50 @@ def test_evaluate_returns_all_metrics():
     assert ev.crest == pytest.approx(math.sqrt(2), rel=1e-3)
     assert ev.vdv == pytest.approx((3.0 / 8.0 * w**4 * 8.0) ** 0.25, rel=1e-4)
     assert ev.mtvv_ratio == pytest.approx(1.0, rel=1e-4)
+
+
+def _uncached_weighted_rms(a, fs, name, skip_s=0.0):
+    """The fft weighting without the response cache: the response evaluated afresh at every bin,
+    one record per call, the same real-arithmetic product as iso2631 (numpy's complex multiply
+    differs by an ulp depending on memory alignment, see iso2631._complex_product)."""
+    a = np.asarray(a, dtype=float)
+    n = a.shape[-1]
+    nfft = 1 << int(math.ceil(math.log2(max(2 * n, 2))))
+    X = np.fft.rfft(a, n=nfft)
+    f = np.fft.rfftfreq(nfft, d=1.0 / fs)
+    W = iso.weighting_response(name, f)
+    P = np.empty_like(X)
+    P.real = X.real * W.real - X.imag * W.imag
+    P.imag = X.real * W.imag + X.imag * W.real
+    aw = np.fft.irfft(P, n=nfft)[:n]
+    aw = aw[int(round(skip_s * fs)):]
+    return float(np.sqrt(np.mean(aw * aw))), aw
+
+
+def test_cached_vectorised_weighting_equals_uncached_bit_for_bit():
+    rng = np.random.default_rng(24)
+    fs = 1000.0
+    t = np.arange(3001) / fs
+    signals = np.stack([rng.standard_normal(t.size),
+                        np.sin(2 * math.pi * 4.0 * t) + 0.3 * np.sin(2 * math.pi * 31.0 * t),
+                        np.cumsum(rng.standard_normal(t.size)) * 1e-2,
+                        np.where(t > 1.0, 1.0, 0.0)])
+    for name in ("Wk", "Wd", "We", "Wf"):
+        for skip in (0.0, 0.5):
+            expected = [_uncached_weighted_rms(s, fs, name, skip) for s in signals]
+            batch = iso.weighted_rms(signals, fs, name, skip_s=skip)
+            for i, (value, aw) in enumerate(expected):
+                # The cached 1-D path and every row of the 2-D call equal the uncached value exactly.
+                assert iso.weighted_rms(signals[i], fs, name, skip_s=skip) == value
+                assert batch[i] == value
+                assert iso.vdv(aw, fs) == float((np.sum(aw**4) / fs) ** 0.25)
+            weighted = iso.weight(signals, fs, name)[:, int(round(skip * fs)):]
+            vdvs = iso.vdv(weighted, fs)
+            assert [vdvs[i] for i in range(len(signals))] == [iso.vdv(w, fs) for w in weighted]
+    # The cached response is shared and read-only.
+    r = iso.fft_weighting_response("Wk", 8192, fs)
+    assert r is iso.fft_weighting_response("Wk", 8192, fs) and not r.flags.writeable
+    with pytest.raises(ValueError, match="unknown weighting"):
+        iso.weighted_rms(signals[0], fs, "Wz")
+    with pytest.raises(ValueError, match="records x time"):
+        iso.weighted_rms(np.zeros((2, 2, 8)), fs, "Wk")

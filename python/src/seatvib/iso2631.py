@@ -47,6 +47,7 @@ vibration total value ``sqrt(sum k_i^2 a_wi^2)`` (eq. 8/9) with the multiplying 
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -167,6 +168,32 @@ def _foh_modal(name: str, fs: float):
     return modes
 
 
+@functools.lru_cache(maxsize=32)
+def fft_weighting_response(name: str, nfft: int, fs: float) -> np.ndarray:
+    """W(j 2 pi f) at the rfft bins of an nfft-point transform at fs Hz, computed once per
+    (weighting, nfft, fs) and shared (read-only: the cached array must not be changed).
+
+    The response over nfft/2 + 1 bins (32,769 for a 30 s record at 1 kHz) cost more than the
+    transforms themselves; the cache holds at most 32 responses (about 0.5 MB each at that size).
+    """
+    if name not in WEIGHTINGS:
+        raise ValueError(f"unknown weighting {name!r} ({', '.join(WEIGHTINGS)})")
+    response = weighting_response(name, np.fft.rfftfreq(nfft, d=1.0 / fs))
+    response.flags.writeable = False
+    return response
+
+
+def _complex_product(x: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """x * w written out in real arithmetic. numpy's complex multiply rounds differently (by an
+    ulp) on its SIMD and scalar paths, and which one runs depends on the arrays' memory alignment,
+    so the same record could weigh differently from call to call or row to row; the real
+    multiplies and adds are correctly rounded on every path, so this product is reproducible."""
+    out = np.empty(np.broadcast_shapes(x.shape, w.shape), dtype=complex)
+    out.real = x.real * w.real - x.imag * w.imag
+    out.imag = x.real * w.imag + x.imag * w.real
+    return out
+
+
 def weight(a, fs: float, name: str, method: str = "fft", prewarp_hz: float = 4.0, axis: int = -1):
     """Frequency-weighted time history of acceleration samples `a` (sampled at fs Hz; the filter
     starts at rest, the signal is taken as zero before the record). See the module docstring for
@@ -184,8 +211,8 @@ def weight(a, fs: float, name: str, method: str = "fft", prewarp_hz: float = 4.0
         n = x.shape[-1]
         nfft = 1 << int(math.ceil(math.log2(max(2 * n, 2))))
         X = np.fft.rfft(x, n=nfft, axis=-1)
-        f = np.fft.rfftfreq(nfft, d=1.0 / fs)
-        out = np.fft.irfft(X * weighting_response(name, f), n=nfft, axis=-1)[..., :n]
+        out = np.fft.irfft(_complex_product(X, fft_weighting_response(name, nfft, fs)),
+                           n=nfft, axis=-1)[..., :n]
     elif method == "bilinear":
         z, p, k = weighting_zpk(name)
         wp = 2.0 * math.pi * prewarp_hz
@@ -207,10 +234,17 @@ def rms(a, axis: int = -1) -> np.ndarray:
     return np.sqrt(np.mean(a * a, axis=axis))
 
 
-def weighted_rms(a, fs: float, name: str, method: str = "fft", skip_s: float = 0.0) -> float:
-    """a_w = rms of the weighted signal (eq. 1), optionally skipping the first skip_s seconds."""
-    aw = weight(a, fs, name, method)
-    return float(rms(aw[int(round(skip_s * fs)):]))
+def weighted_rms(a, fs: float, name: str, method: str = "fft", skip_s: float = 0.0):
+    """a_w = rms of the weighted signal (eq. 1), optionally skipping the first skip_s seconds.
+
+    `a` is one record (a float is returned) or a 2-D array (records x time, an array of one a_w
+    per record is returned, each equal bit for bit to the 1-D call on its row)."""
+    a = np.asarray(a, dtype=float)
+    if a.ndim not in (1, 2):
+        raise ValueError(f"weighted_rms takes one record or records x time, got shape {a.shape}")
+    aw = weight(a, fs, name, method, axis=-1)
+    values = rms(aw[..., int(round(skip_s * fs)):], axis=-1)
+    return float(values) if a.ndim == 1 else values
 
 
 def running_rms(aw, fs: float, tau: float = 1.0) -> np.ndarray:
@@ -229,10 +263,14 @@ def mtvv(aw, fs: float, tau: float = 1.0) -> float:
     return float(np.max(running_rms(aw, fs, tau)))
 
 
-def vdv(aw, fs: float) -> float:
-    """Fourth-power vibration dose value (int a_w^4 dt)^(1/4), rectangle rule (eq. 5), m/s^1.75."""
+def vdv(aw, fs: float):
+    """Fourth-power vibration dose value (int a_w^4 dt)^(1/4), rectangle rule (eq. 5), m/s^1.75.
+
+    `aw` is one weighted record (a float is returned) or records x time (an array, one VDV per
+    record, each equal bit for bit to the 1-D call on its row)."""
     aw = np.asarray(aw, dtype=float)
-    return float((np.sum(aw**4) / fs) ** 0.25)
+    values = (np.sum(aw**4, axis=-1) / fs) ** 0.25
+    return float(values) if aw.ndim <= 1 else values
 
 
 def crest_factor(aw) -> float:
