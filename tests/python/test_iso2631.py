@@ -227,6 +227,12 @@ def test_cached_vectorised_weighting_equals_uncached_bit_for_bit():
             weighted = iso.weight(signals, fs, name)[:, int(round(skip * fs)):]
             vdvs = iso.vdv(weighted, fs)
             assert [vdvs[i] for i in range(len(signals))] == [iso.vdv(w, fs) for w in weighted]
+    # A 30 s record at 1 kHz (65,536-point transforms), where numpy's complex multiply had given
+    # values an ulp apart depending on memory alignment: equal, also row by row in a batch.
+    long = rng.standard_normal((3, 30001))
+    expected = [_uncached_weighted_rms(s, fs, "Wk", 2.0)[0] for s in long]
+    assert [iso.weighted_rms(s, fs, "Wk", skip_s=2.0) for s in long] == expected
+    assert list(iso.weighted_rms(long, fs, "Wk", skip_s=2.0)) == expected
     # The cached response is shared and read-only.
     r = iso.fft_weighting_response("Wk", 8192, fs)
     assert r is iso.fft_weighting_response("Wk", 8192, fs) and not r.flags.writeable
