@@ -11,7 +11,7 @@ import pytest
 from fmpy import supported_platforms
 from fmpy.validation import validate_fmu
 
-from conftest import FMU_DIR
+from support import FMU_DIR
 
 IDS = ["SeatedBody5DOF", "PolePlacementController", "QuarterCarSeat", "HalfCarSeat"]
 PLATFORMS = {

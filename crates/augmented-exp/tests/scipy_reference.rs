@@ -8,8 +8,9 @@ use nalgebra::SMatrix;
 use seatvib_augmented_exp::hold_exponential;
 use serde_json::Value;
 
-fn read(name: &str) -> Value {
-    let path = format!("{}/../../tests/data/{name}", env!("CARGO_MANIFEST_DIR"));
+/// Reads a JSON file of the repository, `relative` to its root.
+fn read(relative: &str) -> Value {
+    let path = format!("{}/../../{relative}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
@@ -26,8 +27,8 @@ fn matrix<const R: usize, const C: usize>(v: &Value) -> SMatrix<f64, R, C> {
 
 #[test]
 fn observer_zero_order_hold_matches_scipy_expm() {
-    let plant = read("reference.json");
-    let observer = &read("dare_reference.json")["observer_default_h1ms"];
+    let plant = read("python/src/seatvib/data/reference.json");
+    let observer = &read("tests/data/dare_reference.json")["observer_default_h1ms"];
     let a: SMatrix<f64, 10, 10> = matrix(&plant["A"]);
     let bw: SMatrix<f64, 10, 6> = matrix(&plant["Bw"]);
     let bu: SMatrix<f64, 10, 3> = matrix(&plant["Bu"]);
