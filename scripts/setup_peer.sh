@@ -27,7 +27,7 @@ for cand in ${PYTHON313:+"$PYTHON313"} "$(command -v python3.13 || true)" \
     if [ -n "$cand" ] && [ -x "$cand" ] && works "$cand"; then py="$cand"; break; fi
 done
 if [ -z "$py" ]; then
-    log "ERROR: no working CPython >= 3.13 found (PYTHON313, python3.13 on PATH, ~/.pyenv/versions/3.13*);"
+    log "ERROR: no working CPython >= 3.13 found (PYTHON313, python3.13 on PATH, pyenv's versions/3.13*);"
     log "       the peer venv $VENV (phonometry needs Python >= 3.13) is not built and the"
     log "       exposure peer tests will fail. Install Python 3.13 (e.g. pyenv install 3.13) and rerun."
     exit 1
