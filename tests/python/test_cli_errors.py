@@ -131,6 +131,13 @@ def test_a_missing_vehicle_file(capfd, tmp_path):
     check_report("demo", code, text, log, "none.fmu", "not found")
 
 
+def test_an_unknown_fmu_name(capfd, tmp_path):
+    """A name we do not ship is reported as that, not as a build that is missing."""
+    code, text, log = run_cli(["fmu-path", "NoSuchModel"], capfd, tmp_path)
+    check_report("fmu-path", code, text, log, "no FMU named 'NoSuchModel'", PLANT_ID)
+    assert "install the wheel" not in text and "build_fmus" not in text, text
+
+
 def test_the_installed_command_prints_one_line_and_debug_the_traceback(bad):
     """As a user runs it: `seatvib comfort --params kz.ssv` in a process of its own."""
     exe = Path(sys.executable).with_name("seatvib")

@@ -88,8 +88,12 @@ def fmu_path(model_id: str, fmi3: bool = False, fmus=None) -> Path:
     if not path.is_file():
         from .interface import FMU_IDS
 
-        known = "" if name in FMU_IDS else f" (the shipped FMUs are {', '.join(FMU_IDS)})"
-        raise MissingFmuError(f"{path} not found{known}: {build_hint(folder)}")
+        if name not in FMU_IDS:
+            # a name we do not ship: the folder may be fine, the name is what is wrong
+            raise MissingFmuError(
+                f"{path} not found: no FMU named {name!r} there "
+                f"(the shipped FMUs are {', '.join(FMU_IDS)})")
+        raise MissingFmuError(f"{path} not found: {build_hint(folder)}")
     return path
 
 
