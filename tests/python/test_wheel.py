@@ -148,12 +148,28 @@ FULL_COMMANDS = [
      ["sweep.csv"]),
     (["ssp", "--out", "ssp"], [f"ssp/{vid}.ssp" for vid in VEHICLES.values()]),
     (["osp", "--out", "osp"], [f"osp/{vid}/OspSystemStructure.xml" for vid in VEHICLES.values()]),
+    (["exposure", "--simulate", "--seconds", "4", "--skip", "1", "--duration", "2h", "--exposure", "0.6:3h",
+      "--json", "exposure.json"], ["exposure.json"]),
 ]
 SMOKE_COMMANDS = [
     (["demo", "--duration", "2", "--out", "demo"],
      ["demo/demo_table.txt", "demo/demo_summary.json", "demo/demo_time_histories.png", "demo/demo_psd.png"]),
     (["comfort", "--seconds", "3", "--skip", "1", "--params", "iso5982-mean", "--csv", "comfort.csv"], ["comfort.csv"]),
 ]
+
+
+def test_every_subcommand_is_run_from_the_wheel():
+    """A subcommand added to the cli but not to the lists above would go untested from the wheel."""
+    import argparse
+
+    from seatvib import cli
+
+    actions = [a for a in cli.parser()._actions if isinstance(a, argparse._SubParsersAction)]
+    names = set(actions[0].choices) if actions else set()
+    tested = {args[0] for args, _ in FULL_COMMANDS + SMOKE_COMMANDS} | {"fmu-path"}
+    assert names and names <= tested, f"not run from the wheel: {sorted(names - tested)}"
+
+
 FMPY_CHECK = """
 import sys, fmpy, numpy as np, seatvib
 for fmi3 in (False, True):
